@@ -507,7 +507,7 @@ int cmd_mc(int argc, char **argv)
 {
     static char *sets[256], *specs[DLSRR_MC_MAX_VARS + 1], *pos[4096];
     int n_sets = 0, n_specs = 0, n_pos = 0, merge = 0, threads = 0;
-    unsigned long long samples = 1000, seed = 1, v;
+    unsigned long long samples = 1000, seed = 1, v = 0;
     const char *output = NULL;
     size_t shard = 0, n_shards = 1;
     cli_format format = FORMAT_TABLE;

@@ -152,6 +152,7 @@ static const double flux_W[SP_COUNT] = {0.0, 2.706240e-14, 8.333333e-14, 8.33333
 
 /* Per interval: cubic in t = (z - z_i)/step, c0 + t (c1 + t (c2 + t c3)). */
 enum { HOT_LNRHO = 0, HOT_SOUND = 4, HOT_STRIDE = 8 };
+enum { HOT_RHO = 0 };   /* below 86 km the hot table holds rho itself */
 enum { COLD_LNN = 0, COLD_SPECIES = 4, COLD_STRIDE = 4 + 4 * SP_COUNT };
 
 struct dlsrr_atmosphere {
@@ -566,13 +567,15 @@ static inline void upper_density_sound(const dlsrr_atmosphere *atm, double z_m, 
  * altitude z: with H = r0 z / (r0 + z), dH/dz = (r0 / (r0 + z))^2,
  * d ln(rho)/dH = -(g0 M0 / R* + L) / TM (from eqs. 33a/33b and 42) and
  * da/dH = a L / (2 TM) (eq. 50). Each layer is cut into equal steps of at most
- * LOWER_HOT_STEP_M, and each step holds the cubic Hermite pieces through the
- * exact values and slopes at its ends. The interpolation error is below 1e-10
- * relative (h^4/384 times the fourth derivative, which is tiny here), and the
- * lookup is a few comparisons, a multiplication, two cubics and one exp
- * instead of a division, a pow and a square root. dlsrr_atmosphere_eval keeps
- * the closed form. */
-#define LOWER_HOT_STEP_M 250.0
+ * LOWER_HOT_STEP_M, and each step holds the cubic Hermite pieces of rho itself
+ * and of the speed of sound through the exact values and slopes at its ends
+ * (d rho/dz = rho d ln(rho)/dz). The interpolation error is h^4/384 times the
+ * fourth derivative: for rho, (h / H_s)^4 / 384 relative with the scale height
+ * H_s >= 5.4 km, so 3e-10 at 100 m (measured worst 2.3e-10, in
+ * tests/test_atmosphere.c), and the lookup is a few comparisons, a
+ * multiplication and two cubics, with no exp, instead of a division, a pow and
+ * a square root. dlsrr_atmosphere_eval keeps the closed form. */
+#define LOWER_HOT_STEP_M 100.0
 
 static void lower_exact(const dlsrr_atmosphere *atm, double z_m, double *ln_rho, double *dln_rho,
                         double *a, double *da)
@@ -623,7 +626,8 @@ static dlsrr_status lower_hot_init(dlsrr_atmosphere *atm, dlsrr_error *err)
             lower_exact(atm, i == 0 ? za + e : za, &lr0, &dlr0, &a0, &da0);
             lower_exact(atm, i + 1 == count[b] ? zb - e : zb, &lr1, &dlr1, &a1, &da1);
             double *c = atm->lower_hot + (atm->lower_first[b] + i) * HOT_STRIDE;
-            hermite(c + HOT_LNRHO, lr0, lr1, dlr0, dlr1, zb - za);
+            double r0 = exp(lr0), r1 = exp(lr1);
+            hermite(c + HOT_RHO, r0, r1, r0 * dlr0, r1 * dlr1, zb - za);
             hermite(c + HOT_SOUND, a0, a1, da0, da1, zb - za);
         }
     }
@@ -646,7 +650,7 @@ static inline void lower_density_sound(const dlsrr_atmosphere *atm, double z_m, 
         i = n - 1;
     double t = u - (double)i;
     const double *c = atm->lower_hot + (atm->lower_first[b] + i) * HOT_STRIDE;
-    *rho = exp(cubic(c + HOT_LNRHO, t));
+    *rho = cubic(c + HOT_RHO, t);
     *a = cubic(c + HOT_SOUND, t);
 }
 

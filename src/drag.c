@@ -1,8 +1,11 @@
 /* drag.c: Cd(Mach) tables: built-in, from arrays, or from CSV (see drag.h).
  *
  * Interpolation is GSL's (gsl_interp_linear or gsl_interp_steffen), evaluated
- * with the status-returning gsl_interp_eval_e. The table is immutable after
- * allocation; each caller keeps its own cursor (GSL accelerator). */
+ * with the status-returning gsl_interp_eval_e; on the flight's hot path a
+ * linear table is evaluated from the segment GSL's accelerator finds with the
+ * reciprocal of the segment's width precomputed (GSL's value to round-off). The
+ * table is immutable after allocation; each caller keeps its own cursor (GSL
+ * accelerator). */
 #include "dlsrr/drag.h"
 
 #include <errno.h>
@@ -21,6 +24,7 @@ struct dlsrr_drag {
     double *cd;
     dlsrr_drag_interp interp_kind;
     gsl_interp *interp;
+    double *inv_dx;  /* linear: 1 / (mach[i+1] - mach[i]), n - 1 of them, or NULL */
 };
 
 static const char *const builtin_names[] = {"dlsrr30", "hpv", "europrojectile", NULL};
@@ -108,6 +112,19 @@ dlsrr_drag *dlsrr_drag_alloc(const char *name, const double *mach, const double 
             return NULL;
         }
     }
+    if (interp == DLSRR_DRAG_LINEAR) {
+        /* the fast path's 1 / (mach[i+1] - mach[i]); none (GSL's evaluation
+         * throughout) when a gap is too small for its reciprocal */
+        drag->inv_dx = malloc((n - 1) * sizeof *drag->inv_dx);
+        if (!drag->inv_dx)
+            goto nomem;
+        for (size_t i = 0; i + 1 < n; i++)
+            if (!isfinite(drag->inv_dx[i] = 1.0 / (mach[i + 1] - mach[i]))) {
+                free(drag->inv_dx);
+                drag->inv_dx = NULL;
+                break;
+            }
+    }
     return drag;
 nomem:
     dlsrr_drag_free(drag);
@@ -123,6 +140,7 @@ void dlsrr_drag_free(dlsrr_drag *drag)
         gsl_interp_free(drag->interp);
     free(drag->mach);
     free(drag->cd);
+    free(drag->inv_dx);
     free(drag);
 }
 
@@ -270,6 +288,15 @@ int dlsrr_drag_eval(const dlsrr_drag *drag, double mach, dlsrr_drag_cursor *curs
     if (mach >= drag->mach[drag->n - 1]) {
         *cd = drag->cd[drag->n - 1];
         return mach == drag->mach[drag->n - 1] ? 0 : 1;
+    }
+    if (drag->inv_dx) {
+        /* linear: the segment from GSL's accelerator (or GSL's bisection), GSL's
+         * formula with the division done once */
+        size_t i = cursor ? gsl_interp_accel_find(&cursor->accel, drag->mach, drag->n, mach)
+                          : gsl_interp_bsearch(drag->mach, mach, 0, drag->n - 1);
+        double t = (mach - drag->mach[i]) * drag->inv_dx[i];
+        *cd = drag->cd[i] + t * (drag->cd[i + 1] - drag->cd[i]);
+        return 0;
     }
     if (gsl_interp_eval_e(drag->interp, drag->mach, drag->cd, mach,
                           cursor ? &cursor->accel : NULL, cd) != 0)

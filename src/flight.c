@@ -5,15 +5,17 @@
  *
  * Kinks. The right-hand side is continuous but not smooth where the Mach number
  * crosses a node of a linear Cd table or the altitude crosses an atmosphere
- * layer boundary. An embedded Runge-Kutta pair that steps across such a kink sees
- * a large error estimate and shrinks its step around it. With kink stepping on,
- * the driver predicts, after every step, the time at which the next kink that
- * matters is reached (first order, from the current rates) and ends the next
- * step there, so steps end on kinks rather than straddle them; a prediction
- * that lands just short is not chased (the rest is crossed). A kink matters
- * when straddling it would cost more than the tolerance (time_to_kink). It
- * lets a 4th/5th-order pair (Cash-Karp) keep its order at loose tolerances, so
- * its error falls smoothly with rtol; bench/ measures what it buys.
+ * layer boundary. A Runge-Kutta step that straddles such a kink makes an error
+ * of the order of the jump times the step times the distance from the kink,
+ * which the embedded error estimate sees only in part. With kink stepping on,
+ * the driver (1) predicts, before every step, when the next kink that matters
+ * is reached (time_to_kink: the altitude and the Mach number to second order)
+ * and ends the step there, and (2) checks every trial step: one that crossed a
+ * kink at a cost above the tolerance is tried again to end on it (kink_crossed,
+ * the secant through the step's ends). So steps end on kinks, or close enough
+ * that the rest is within the tolerance, and the prediction only saves trial
+ * steps. A step shortened to end on a kink leaves the step size as it was, so
+ * the step after the kink is a full one. bench/ measures what it buys.
  *
  * Events (apogee, target altitude) are located after the step that brackets
  * them: a cubic Hermite guess from the step's end points and rates, then Newton
@@ -74,8 +76,11 @@ struct dlsrr_flight {
     size_t dim;               /* NPLANAR or NSTATE on the leg in progress */
     double f_now[NSTATE];     /* the rate at the current state (reused as the next k1) */
     double a_prev, t_prev;    /* speed of sound at the previous step's start, and its time */
+    double mdot_prev, hdot_prev; /* Mach and altitude rates at the previous step's start */
+    double mdot_now, hdot_now;   /* the same at this step's start (time_to_kink) */
     unsigned long steps;      /* accepted steps of the leg in progress */
     unsigned long failed;     /* rejected steps of the leg in progress */
+    double next_step;         /* the step the controller asks for at the end of the leg */
     rhs_ctx ctx;
     gsl_odeiv2_system sys;
     const double *kink_alt;   /* atmosphere layer boundaries */
@@ -84,7 +89,12 @@ struct dlsrr_flight {
     double kink_dlna[32];     /* |jump| of d ln(a)/dh, 1/m */
 };
 
-static const double state_scale[NSTATE] = {1e3, 1e3, 1e2, 1e2, 1e1, 1e2, 1e2, 1e3, 1e2};
+/* The error control's absolute scales: the tolerance of component i is
+ * rtol (state_scale[i] + |y_i|) (gsl_odeiv2_control_scaled_new with a_y = 1,
+ * a_dydt = 0). Positions 1 km, velocities 100 m/s, mass 10 kg; the two loss
+ * integrals (Eqs. 2.05, 2.07), which are velocities compared with the speed,
+ * 1 km/s, the scale of the speed itself. */
+static const double state_scale[NSTATE] = {1e3, 1e3, 1e2, 1e2, 1e1, 1e3, 1e3, 1e3, 1e2};
 
 void dlsrr_flight_config_default(dlsrr_flight_config *config, const dlsrr_atmosphere *atm)
 {
@@ -173,6 +183,7 @@ static DLSRR_ALWAYS_INLINE void air_forces(rhs_ctx *c, double rho, double a, dou
     double cd;
     double v = sqrt(vx * vx + vy * vy + vz * vz);
     double mach = v / a;
+    double inv_v = 1.0 / v;
     c->out_of_table += (unsigned long)dlsrr_drag_eval(b->drag, mach, &c->cursor, &cd);
     cd *= c->cd_scale;
     c->last_a = a;
@@ -185,9 +196,9 @@ static DLSRR_ALWAYS_INLINE void air_forces(rhs_ctx *c, double rho, double a, dou
     *fd = 0.5 * cd * rho * v * v * b->area_m2;   /* Eq. 2.01 */
     *ft = c->burning ? b->thrust_N : 0.0;         /* Eq. 2.02 */
     if (v > 0.0) {
-        *ux = vx / v;
-        *uy = vy / v;
-        *uz = vz / v;
+        *ux = vx * inv_v;
+        *uy = vy * inv_v;
+        *uz = vz * inv_v;
     } else {
         *ux = b->launch_dir_x;
         *uy = b->launch_dir_y;
@@ -222,16 +233,18 @@ static DLSRR_ALWAYS_INLINE int rhs_flat_body(const double y[], double f[], rhs_c
         double rr = c->radius + y[IH];
         g = c->gm / (rr * rr);
     }
+    double inv_m = 1.0 / m;
+    double k = (ft - fd) * inv_m;
     f[IX] = y[IVX];
     f[IH] = vy;
-    f[IVX] = (ft - fd) / m * ux;
-    f[IVY] = (ft - fd) / m * uy - g;
+    f[IVX] = k * ux;
+    f[IVY] = k * uy - g;
     f[IM] = c->burning ? -b->mass_flow_kg_s : 0.0;      /* Eq. 2.03 */
-    f[ITDV] = ft / m;                                   /* integrand of Eq. 2.05 */
-    f[IDDV] = fd / m;                                   /* integrand of Eq. 2.07 */
+    f[ITDV] = ft * inv_m;                               /* integrand of Eq. 2.05 */
+    f[IDDV] = fd * inv_m;                               /* integrand of Eq. 2.07 */
     if (three_d) {
         f[IZ] = y[IVZ];
-        f[IVZ] = (ft - fd) / m * uz;
+        f[IVZ] = k * uz;
     }
     return GSL_SUCCESS;
 }
@@ -302,61 +315,103 @@ static int rhs(dlsrr_flight *fl, double t, const double y[], double f[])
     return fl->sys.function(t, y, f, &fl->ctx);
 }
 
+/* The atmosphere's layer boundaries and the jumps of d ln(rho)/dh and
+ * d ln(a)/dh there, for the kink prediction. */
+static void kinks_init(dlsrr_flight *fl, const dlsrr_atmosphere *atm)
+{
+    fl->n_kink_alt = dlsrr_atmosphere_kinks(&fl->kink_alt);
+    if (fl->n_kink_alt > 32)
+        fl->n_kink_alt = 32;
+    for (size_t i = 0; i < fl->n_kink_alt; i++) {
+        /* one-sided slopes 1-2 m either side of the boundary */
+        double r[4], c[4];
+        const double off[4] = {-2.0, -1.0, 1.0, 2.0};
+        for (int k = 0; k < 4; k++)
+            dlsrr_atmosphere_density_sound(atm, fl->kink_alt[i] + off[k], &r[k], &c[k]);
+        fl->kink_dlnrho[i] = fabs((log(r[3]) - log(r[2])) - (log(r[1]) - log(r[0])));
+        fl->kink_dlna[i] = fabs((log(c[3]) - log(c[2])) - (log(c[1]) - log(c[0])));
+    }
+}
+
 dlsrr_flight *dlsrr_flight_alloc(const dlsrr_flight_config *config, dlsrr_error *err)
 {
-    if (!config->atmosphere) {
-        dlsrr_error_set(err, DLSRR_EINPUT, "flight: no atmosphere given");
-        return NULL;
-    }
     dlsrr_flight *fl = calloc(1, sizeof *fl);
     if (!fl) {
         dlsrr_error_set(err, DLSRR_ENOMEM, "flight: out of memory");
         return NULL;
     }
-    fl->config = *config;
-    fl->config.wind_table = NULL;   /* read here only: the path is not kept */
+    if (dlsrr_flight_configure(fl, config, err) != DLSRR_OK) {
+        dlsrr_flight_free(fl);
+        return NULL;
+    }
+    return fl;
+}
+
+dlsrr_status dlsrr_flight_configure(dlsrr_flight *fl, const dlsrr_flight_config *config,
+                                    dlsrr_error *err)
+{
+    if (!config->atmosphere)
+        return dlsrr_error_set(err, DLSRR_EINPUT, "flight: no atmosphere given");
+    /* everything is checked and built aside, then committed */
+    dlsrr_earth earth;
     dlsrr_earth_config ec = config->earth;
     ec.g0_m_s2 = config->gravity_m_s2;
-    if (dlsrr_earth_init(&fl->earth, &ec, err) != DLSRR_OK) {
-        dlsrr_flight_free(fl);
-        return NULL;
-    }
-    fl->config.earth = ec;
-    if (!(config->density_scale > 0.0) || !isfinite(config->density_scale)) {
-        dlsrr_flight_free(fl);
-        dlsrr_error_set(err, DLSRR_EINPUT, "flight: density scale %g must be > 0",
-                        config->density_scale);
-        return NULL;
-    }
+    dlsrr_status st = dlsrr_earth_init(&earth, &ec, err);
+    if (st != DLSRR_OK)
+        return st;
+    if (!(config->density_scale > 0.0) || !isfinite(config->density_scale))
+        return dlsrr_error_set(err, DLSRR_EINPUT, "flight: density scale %g must be > 0",
+                               config->density_scale);
+    dlsrr_wind *wind = NULL;
     if (config->wind_model == DLSRR_WIND_CONSTANT)
-        fl->wind = dlsrr_wind_alloc_constant(config->wind_speed_m_s, config->wind_from_deg, err);
+        wind = dlsrr_wind_alloc_constant(config->wind_speed_m_s, config->wind_from_deg, err);
     else if (config->wind_model == DLSRR_WIND_TABLE) {
-        if (!config->wind_table || !*config->wind_table) {
-            dlsrr_flight_free(fl);
-            dlsrr_error_set(err, DLSRR_EINPUT, "flight: wind model 'table' needs a CSV path "
-                                               "(wind.table)");
-            return NULL;
+        if (!config->wind_table || !*config->wind_table)
+            return dlsrr_error_set(err, DLSRR_EINPUT, "flight: wind model 'table' needs a CSV path "
+                                                      "(wind.table)");
+        wind = dlsrr_wind_load_csv(config->wind_table, err);
+    }
+    if (config->wind_model != DLSRR_WIND_NONE && !wind)
+        return err && err->code ? err->code : DLSRR_EINPUT;
+    /* the GSL objects depend on the method and the tolerance only */
+    int keep = fl->step_planar && fl->config.method == config->method &&
+               fl->config.rtol == config->rtol;
+    if (!keep) {
+        gsl_odeiv2_step *sp = gsl_odeiv2_step_alloc(step_type(config->method), NPLANAR);
+        gsl_odeiv2_step *s3 = gsl_odeiv2_step_alloc(step_type(config->method), NSTATE);
+        gsl_odeiv2_control *cp = gsl_odeiv2_control_scaled_new(config->rtol, config->rtol, 1.0,
+                                                               0.0, state_scale, NPLANAR);
+        gsl_odeiv2_control *c3 = gsl_odeiv2_control_scaled_new(config->rtol, config->rtol, 1.0,
+                                                               0.0, state_scale, NSTATE);
+        if (!sp || !s3 || !cp || !c3) {
+            if (sp) gsl_odeiv2_step_free(sp);
+            if (s3) gsl_odeiv2_step_free(s3);
+            if (cp) gsl_odeiv2_control_free(cp);
+            if (c3) gsl_odeiv2_control_free(c3);
+            dlsrr_wind_free(wind);
+            return dlsrr_error_set(err, DLSRR_ENOMEM, "flight: out of memory");
         }
-        fl->wind = dlsrr_wind_load_csv(config->wind_table, err);
+        if (fl->step_planar) gsl_odeiv2_step_free(fl->step_planar);
+        if (fl->step_3d) gsl_odeiv2_step_free(fl->step_3d);
+        if (fl->control_planar) gsl_odeiv2_control_free(fl->control_planar);
+        if (fl->control_3d) gsl_odeiv2_control_free(fl->control_3d);
+        fl->step_planar = sp;
+        fl->step_3d = s3;
+        fl->control_planar = cp;
+        fl->control_3d = c3;
     }
-    if (config->wind_model != DLSRR_WIND_NONE && !fl->wind) {
-        dlsrr_flight_free(fl);
-        return NULL;
-    }
-    fl->step_planar = gsl_odeiv2_step_alloc(step_type(config->method), NPLANAR);
-    fl->step_3d = gsl_odeiv2_step_alloc(step_type(config->method), NSTATE);
-    fl->control_planar = gsl_odeiv2_control_scaled_new(config->rtol, config->rtol, 1.0, 0.0,
-                                                       state_scale, NPLANAR);
-    fl->control_3d = gsl_odeiv2_control_scaled_new(config->rtol, config->rtol, 1.0, 0.0,
-                                                   state_scale, NSTATE);
-    if (!fl->step_planar || !fl->step_3d || !fl->control_planar || !fl->control_3d) {
-        dlsrr_flight_free(fl);
-        dlsrr_error_set(err, DLSRR_ENOMEM, "flight: out of memory");
-        return NULL;
-    }
+    if (fl->config.atmosphere != config->atmosphere || !fl->n_kink_alt)
+        kinks_init(fl, config->atmosphere);
+    dlsrr_wind_free(fl->wind);
+    fl->wind = wind;
+    fl->earth = earth;
+    fl->config = *config;
+    fl->config.wind_table = NULL;   /* read here only: the path is not kept */
+    fl->config.earth = ec;
     fl->step = fl->step_planar;
     fl->control = fl->control_planar;
     fl->dim = NPLANAR;
+    memset(&fl->ctx, 0, sizeof fl->ctx);
     fl->ctx.atm = config->atmosphere;
     fl->ctx.earth = &fl->earth;
     fl->ctx.g = config->gravity_m_s2;
@@ -380,19 +435,7 @@ dlsrr_flight *dlsrr_flight_alloc(const dlsrr_flight_config *config, dlsrr_error 
     fl->sys.jacobian = NULL;
     fl->sys.dimension = NPLANAR;
     fl->sys.params = &fl->ctx;
-    fl->n_kink_alt = dlsrr_atmosphere_kinks(&fl->kink_alt);
-    if (fl->n_kink_alt > 32)
-        fl->n_kink_alt = 32;
-    for (size_t i = 0; i < fl->n_kink_alt; i++) {
-        /* one-sided slopes 1-2 m either side of the boundary */
-        double r[4], c[4];
-        const double off[4] = {-2.0, -1.0, 1.0, 2.0};
-        for (int k = 0; k < 4; k++)
-            dlsrr_atmosphere_density_sound(config->atmosphere, fl->kink_alt[i] + off[k], &r[k], &c[k]);
-        fl->kink_dlnrho[i] = fabs((log(r[3]) - log(r[2])) - (log(r[1]) - log(r[0])));
-        fl->kink_dlna[i] = fabs((log(c[3]) - log(c[2])) - (log(c[1]) - log(c[0])));
-    }
-    return fl;
+    return DLSRR_OK;
 }
 
 void dlsrr_flight_free(dlsrr_flight *fl)
@@ -713,64 +756,208 @@ static dlsrr_status locate_event(dlsrr_flight *fl, unsigned which, double target
     return DLSRR_OK;
 }
 
-/* Time until the next kink that matters (a Cd node in Mach, or an atmosphere
- * layer boundary), predicted to first order from the current state and rate;
- * +inf if none. A kink matters when straddling it with a step of length h
- * would cost more than the velocity tolerance: the jump J in the rate of change
- * of the drag acceleration it causes, times h^2, against rtol (|v| + 100 m/s).
- * High in the atmosphere, where drag is negligible, kinks are crossed freely. */
+
+/* The smallest dt > 0 with r dt + q dt^2 / 2 = d (d r > 0), +inf when the
+ * quadratic has no such root. */
+static double reach_time(double d, double r, double q)
+{
+    double disc = r * r + 2.0 * q * d;
+    if (!(disc >= 0.0))
+        return INFINITY;   /* turns back before it */
+    double den = r + copysign(sqrt(disc), r);
+    return den != 0.0 ? 2.0 * d / den : d / r;
+}
+
+/* The kinks and what straddling one costs.
+ *
+ * A kink is where the drag acceleration a_d = q A Cd / M has a jump J in its
+ * rate of change: at a Cd node, J = (q A / M) |dCd/dM right - left| |dM/dt|;
+ * at a layer boundary, J = (a_d |jump of d ln(rho)/dh| + (q A / M) 0.3 M
+ * |jump of d ln(a)/dh|) |dh/dt| (the 0.3 M: dCd/dM of these tables is of that
+ * order). A Runge-Kutta step of length h whose first stage is at its start
+ * and which straddles a kink a time d after its start or before its end makes
+ * a velocity error ~ J h d (with d the nearer of the two): the embedded error
+ * estimate does not see that reliably, so the driver judges it itself, against
+ * the velocity tolerance rtol (|v| + 100 m/s). */
+
+/* A kink within this fraction of the step from its start or end counts as
+ * reached: never chased further, whatever its jump (a secant aim lands this
+ * close within a few tries; without the floor, a huge jump would have the
+ * driver creep up on the kink in ever smaller steps). */
+#define KINK_REACHED 1e-6
+
+/* A leg that takes this many trial steps has a collapsed step size (a bug or
+ * a pathological input): it fails instead of running on. A shot takes ~100. */
+#define MAX_STEPS_PER_LEG 1000000
+
+/* The data of one state that the kink judgement needs: from the RHS
+ * evaluation at that state (ctx.last_*) and its rate. */
+typedef struct {
+    double mach, alt;     /* Mach number, altitude (above the surface), m */
+    double a_drag;        /* F_d / M, m/s^2 */
+    double qam;           /* q A / M, m/s^2 */
+} kink_ref;
+
+static kink_ref kink_ref_now(const dlsrr_flight *fl, const double y[NSTATE])
+{
+    kink_ref r;
+    r.mach = fl->ctx.last_mach;
+    r.alt = fl->earth.c.model == DLSRR_EARTH_FLAT ? y[IH] : fl->ctx.last_h;
+    r.a_drag = fl->f_now[IDDV];
+    r.qam = fl->ctx.last_cd > 0.0 ? r.a_drag / fl->ctx.last_cd : 0.0;
+    return r;
+}
+
+/* The kink tolerance of the state whose air-relative speed is v. */
+static double kink_tolerance(const dlsrr_flight *fl, double v)
+{
+    return fl->config.rtol * (v + state_scale[IVX]);
+}
+
+/* |dCd/dM right - left| at node i of a linear table. */
+static double node_jump(const double *nodes, const double *cds, size_t n, size_t i)
+{
+    double left = i > 0 ? (cds[i] - cds[i - 1]) / (nodes[i] - nodes[i - 1]) : 0.0;
+    double right = i + 1 < n ? (cds[i + 1] - cds[i]) / (nodes[i + 1] - nodes[i]) : 0.0;
+    return fabs(right - left);
+}
+
+/* J of layer boundary i for a vertical speed hdot. */
+static double layer_jump(const dlsrr_flight *fl, const kink_ref *r, size_t i, double hdot)
+{
+    return (r->a_drag * fl->kink_dlnrho[i] + r->qam * 0.3 * r->mach * fl->kink_dlna[i]) *
+           fabs(hdot);
+}
+
+/* The first kink crossed by the step of length h from the state r0 to the state
+ * r1 whose straddling costs more than the tolerance tol, as the fraction of the
+ * step at which it is crossed (the secant through both ends); 0 if none. */
+static double kink_crossed(const dlsrr_flight *fl, const kink_ref *r0, const kink_ref *r1,
+                           double h, double tol)
+{
+    double best = 2.0;
+    double hdot = (r1->alt - r0->alt) / h;
+    size_t nk = fl->n_kink_alt;
+    if (hdot != 0.0) {
+        size_t ja = 0;
+        while (ja < nk && fl->kink_alt[ja] <= r0->alt)
+            ja++;   /* kink_alt[ja - 1] <= alt0 < kink_alt[ja] */
+        for (size_t k = ja; hdot > 0.0 ? k < nk : k > 0; hdot > 0.0 ? k++ : k--) {
+            size_t i = hdot > 0.0 ? k : k - 1;
+            double z = fl->kink_alt[i];
+            if (hdot > 0.0 ? z > r1->alt : z < r1->alt)
+                break;   /* beyond the step */
+            if (z == r0->alt)
+                continue;
+            double frac = (z - r0->alt) / (r1->alt - r0->alt);
+            double d = fmin(frac, 1.0 - frac) * h;
+            if (d > KINK_REACHED * h && layer_jump(fl, r0, i, hdot) * h * d > tol) {
+                best = frac;
+                break;
+            }
+        }
+    }
+    const dlsrr_drag *dg = fl->ctx.body->drag;
+    double mdot = (r1->mach - r0->mach) / h;
+    if (mdot != 0.0 && dlsrr_drag_interpolation(dg) == DLSRR_DRAG_LINEAR) {
+        const double *nodes = dlsrr_drag_mach(dg), *cds = dlsrr_drag_cd(dg);
+        size_t n = dlsrr_drag_size(dg);
+        size_t j = 0;
+        while (j < n && nodes[j] <= r0->mach)
+            j++;   /* nodes[j - 1] <= mach0 < nodes[j] */
+        for (size_t k = j; mdot > 0.0 ? k < n : k > 0; mdot > 0.0 ? k++ : k--) {
+            size_t i = mdot > 0.0 ? k : k - 1;
+            double m = nodes[i];
+            if (mdot > 0.0 ? m > r1->mach : m < r1->mach)
+                break;
+            if (m == r0->mach)
+                continue;
+            double frac = (m - r0->mach) / (r1->mach - r0->mach);
+            if (frac >= best)
+                break;
+            double d = fmin(frac, 1.0 - frac) * h;
+            double jump = r0->qam * fl->ctx.cd_scale * node_jump(nodes, cds, n, i) * fabs(mdot);
+            if (d > KINK_REACHED * h && jump * h * d > tol) {
+                best = frac;
+                break;
+            }
+        }
+    }
+    return best < 2.0 ? best : 0.0;
+}
+
+/* The time until the next kink that a step of length h would straddle at a
+ * cost above the tolerance, predicted from the current state and rates (the
+ * altitude to second order; the Mach number to second order from its rate now
+ * and at the previous step's start); +inf if none. A prediction only: the step
+ * that ends there is checked by kink_crossed like any other. High in the
+ * atmosphere, where drag is negligible, kinks are crossed freely. */
 static double time_to_kink(dlsrr_flight *fl, double t, const double y[NSTATE], double h)
 {
     const double *f = fl->f_now;
     double best = INFINITY;
-    /* the altitude and its rate, the air-relative speed: from the RHS evaluation
-     * that produced f_now (at this state) */
-    double vy = y[IVY], alt = y[IH];
-    if (fl->earth.c.model != DLSRR_EARTH_FLAT) {
-        vy = fl->ctx.last_hdot;
-        alt = fl->ctx.last_h;
-    }
+    kink_ref r = kink_ref_now(fl, y);
+    double vy = fl->earth.c.model == DLSRR_EARTH_FLAT ? y[IVY] : fl->ctx.last_hdot;
     double v = fl->ctx.last_v;
-    double a_drag = f[IDDV];   /* F_d / M, the integrand of Eq. 2.07 */
-    if (!(a_drag > 0.0) || !(v > 0.0))
+    double a = fl->ctx.last_a;
+    double dtp = t - fl->t_prev;
+    int have_prev = t > fl->t_prev;
+    fl->hdot_now = vy;
+    fl->mdot_now = 0.0;
+    if (!(r.a_drag > 0.0) || !(v > 0.0))
         return best;
-    double tol = fl->config.rtol * (v + state_scale[IVX]);
-    const dlsrr_drag *d = fl->ctx.body->drag;
-    int linear = dlsrr_drag_interpolation(d) == DLSRR_DRAG_LINEAR;
-    /* air data at this state, from the RHS evaluation that produced f_now */
-    double a = fl->ctx.last_a, mach = fl->ctx.last_mach, cd = fl->ctx.last_cd;
-    double adot = t > fl->t_prev ? (a - fl->a_prev) / (t - fl->t_prev) : 0.0;
-    double qam = cd > 0.0 ? a_drag / cd : 0.0;   /* q A / M */
-    /* layer boundaries */
-    for (size_t i = 0; i < fl->n_kink_alt; i++) {
-        double dh = fl->kink_alt[i] - alt;
-        if (dh * vy > 0.0) {
-            double dt = dh / vy;
-            double jump = (a_drag * fl->kink_dlnrho[i] + qam * 0.3 * mach * fl->kink_dlna[i]) * fabs(vy);
-            if (dt < best && jump * h * h > tol)
-                best = dt;
+    double tol = kink_tolerance(fl, v);
+    double adot = have_prev ? (a - fl->a_prev) / dtp : 0.0;
+    double hddot = fl->earth.c.model == DLSRR_EARTH_FLAT ? f[IVY]
+                   : have_prev                          ? (vy - fl->hdot_prev) / dtp
+                                                        : 0.0;
+    /* layer boundaries (ascending), those ahead nearest first */
+    size_t nk = fl->n_kink_alt, ja = 0;
+    while (ja < nk && fl->kink_alt[ja] <= r.alt)
+        ja++;
+    for (size_t k = ja; vy != 0.0 && (vy > 0.0 ? k < nk : k > 0); vy > 0.0 ? k++ : k--) {
+        size_t i = vy > 0.0 ? k : k - 1;
+        double dh = fl->kink_alt[i] - r.alt;
+        if (!(dh * vy > 0.0))
+            continue;
+        double jump = layer_jump(fl, &r, i, vy);
+        if (!(jump * h * h > tol))
+            continue;
+        double dt = reach_time(dh, vy, hddot);
+        if (dt >= best)
+            break;
+        if (dt > KINK_REACHED * h && jump * h * fmin(dt, h) > tol) {
+            best = dt;
+            break;
         }
     }
     /* Mach nodes of a linear table: dM/dt = (dv/dt a - v da/dt) / a^2 */
-    if (linear) {
+    const dlsrr_drag *d = fl->ctx.body->drag;
+    if (dlsrr_drag_interpolation(d) == DLSRR_DRAG_LINEAR) {
         double vdot = fl->ctx.last_vx * f[IVX] + fl->ctx.last_vy * f[IVY];
         if (fl->ctx.three_d)
             vdot += fl->ctx.last_vz * f[IVZ];
         vdot /= v;
         double mdot = (vdot * a - v * adot) / (a * a);
+        double mddot = have_prev ? (mdot - fl->mdot_prev) / dtp : 0.0;
+        fl->mdot_now = mdot;
         const double *nodes = dlsrr_drag_mach(d), *cds = dlsrr_drag_cd(d);
         size_t n = dlsrr_drag_size(d);
-        for (size_t i = 0; mdot != 0.0 && i < n; i++) {
-            double dm = nodes[i] - mach;
-            if (dm * mdot > 0.0) {
-                double dt = dm / mdot;
-                if (dt >= best)
-                    continue;
-                double left = i > 0 ? (cds[i] - cds[i - 1]) / (nodes[i] - nodes[i - 1]) : 0.0;
-                double right = i + 1 < n ? (cds[i + 1] - cds[i]) / (nodes[i + 1] - nodes[i]) : 0.0;
-                double jump = qam * fl->ctx.cd_scale * fabs(right - left) * fabs(mdot);
-                if (jump * h * h > tol)
-                    best = dt;
+        /* the nodes ahead, nearest first */
+        size_t j = gsl_interp_accel_find(&fl->ctx.cursor.accel, nodes, n, r.mach);
+        int up = mdot > 0.0;
+        for (size_t k = j + 1; mdot != 0.0 && (up ? k < n : k > 0); up ? k++ : k--) {
+            size_t i = up ? k : k - 1;
+            double dm = nodes[i] - r.mach;
+            if (!(dm * mdot > 0.0))
+                continue;
+            double dt = reach_time(dm, mdot, mddot);
+            if (dt >= best)
+                break;
+            double jump = r.qam * fl->ctx.cd_scale * node_jump(nodes, cds, n, i) * fabs(mdot);
+            if (dt > KINK_REACHED * h && jump * h * h > tol && jump * h * fmin(dt, h) > tol) {
+                best = dt;
+                break;
             }
         }
     }
@@ -780,10 +967,19 @@ static double time_to_kink(dlsrr_flight *fl, double t, const double y[NSTATE], d
 /* One accepted step toward t1 (never past it): GSL's step and step-size
  * control (gsl_odeiv2_step_apply, gsl_odeiv2_control_hadjust), driven the way
  * gsl_odeiv2_evolve_apply drives them, except that the rate at the end of an
- * accepted step is kept and given to the next step as its first stage. */
+ * accepted step is kept and given to the next step as its first stage, that a
+ * step shortened to end on t1 leaves the step size as it was (as GSL's evolve
+ * does), and, with kink stepping on, that a trial step which straddles a kink
+ * at a cost above the tolerance is tried again to end on the kink (the secant
+ * through its two ends; at most 4 times, then the error control alone
+ * decides). */
 static int adaptive_step(dlsrr_flight *fl, double *t, double t1, double *h, double y[NSTATE])
 {
     double ytry[NSTATE], yerr[NSTATE], fout[NSTATE];
+    const int kinks = fl->config.kink_stepping;
+    kink_ref r0 = kink_ref_now(fl, y);
+    double tol = kink_tolerance(fl, fl->ctx.last_v);
+    int aims = 0;
     for (int tries = 0; tries < 200; tries++) {
         double h0 = *h;
         int final = 0;
@@ -798,6 +994,20 @@ static int adaptive_step(dlsrr_flight *fl, double *t, double t1, double *h, doub
             fl->failed++;
             continue;
         }
+        if (kinks && aims < 4 && r0.a_drag > 0.0) {
+            /* GSL's steppers evaluate the rate at the step's end last, so
+             * ctx.last_* describe ytry */
+            kink_ref r1;
+            r1.mach = fl->ctx.last_mach;
+            r1.alt = fl->earth.c.model == DLSRR_EARTH_FLAT ? ytry[IH] : fl->ctx.last_h;
+            double frac = kink_crossed(fl, &r0, &r1, h0, tol);
+            if (frac > 0.0) {
+                t1 = *t + frac * h0;
+                aims++;
+                fl->failed++;
+                continue;
+            }
+        }
         double hnew = h0;
         int adj = gsl_odeiv2_control_hadjust(fl->control, fl->step, ytry, yerr, fout, &hnew);
         if (adj == GSL_ODEIV_HADJ_DEC) {
@@ -808,7 +1018,7 @@ static int adaptive_step(dlsrr_flight *fl, double *t, double t1, double *h, doub
         memcpy(y, ytry, sizeof ytry);
         memcpy(fl->f_now, fout, sizeof fout);
         *t = final ? t1 : *t + h0;
-        if (!final || adj == GSL_ODEIV_HADJ_INC)
+        if (!final)
             *h = hnew;
         fl->steps++;
         return GSL_SUCCESS;
@@ -823,7 +1033,7 @@ static dlsrr_status run_adaptive(dlsrr_flight *fl, const dlsrr_body3 *body, cons
     const dlsrr_flight_config *cf = &fl->config;
     double t = *tp;
     double y0[NSTATE];
-    double hstep = 1.0;
+    double hstep = leg->first_step_s > 0.0 ? leg->first_step_s : 1.0;
     double t_cap = cf->max_time_s;
     double dt_out = cf->output_dt_s;
     double next_out = series ? (floor(t / dt_out + 1e-9) + 1.0) * dt_out : INFINITY;
@@ -845,19 +1055,29 @@ static dlsrr_status run_adaptive(dlsrr_flight *fl, const dlsrr_body3 *body, cons
                                                                      : "coast",
                                    t_cap, h, hd);
         }
+        if (fl->steps + fl->failed >= MAX_STEPS_PER_LEG)
+            return dlsrr_error_set(err, DLSRR_ENUMERIC,
+                                   "flight: the integrator took %d steps on the %s leg and is at "
+                                   "t = %.9g s only; the step size collapsed",
+                                   MAX_STEPS_PER_LEG,
+                                   leg->phase == DLSRR_PHASE_DESCENT ? "descent"
+                                   : leg->phase == DLSRR_PHASE_BURN  ? "burn"
+                                                                     : "coast",
+                                   t);
         double t1 = t_end < t_cap ? t_end : t_cap;
         if (next_out < t1)
             t1 = next_out;
         if (cf->kink_stepping) {
             double tk = time_to_kink(fl, t, y, hstep);
-            /* A kink closer than a sliver of the current step is crossed, not chased. */
-            if (tk > 1e-3 * hstep && t + tk < t1)
+            if (t + tk < t1)
                 t1 = t + tk;
         }
         double tprev = t;
         memcpy(y0, y, sizeof y0);
         memcpy(f0, fl->f_now, sizeof f0);
         fl->a_prev = fl->ctx.last_a;
+        fl->mdot_prev = fl->mdot_now;
+        fl->hdot_prev = fl->hdot_now;
         fl->t_prev = t;
         int status = adaptive_step(fl, &t, t1, &hstep, y);
         if (status != GSL_SUCCESS || !isfinite(y[IH]) || !isfinite(y[IVX]) || !isfinite(y[IVY]))
@@ -885,6 +1105,7 @@ static dlsrr_status run_adaptive(dlsrr_flight *fl, const dlsrr_body3 *body, cons
         }
     }
     *tp = t;
+    fl->next_step = hstep;
     return DLSRR_OK;
 }
 
@@ -1008,6 +1229,7 @@ dlsrr_status dlsrr_flight_run3(dlsrr_flight *fl, const dlsrr_body3 *body3, const
     memset(&fl->ctx.wcursor, 0, sizeof fl->ctx.wcursor);
     fl->ctx.evals = 0;
     fl->ctx.out_of_table = 0;
+    fl->next_step = 0.0;
     dlsrr_status st = DLSRR_OK;
     if (series && series->n == 0)
         st = record(fl, body3, leg, y, t, DLSRR_EVENT_RELEASE, series, err);
@@ -1018,6 +1240,7 @@ dlsrr_status dlsrr_flight_run3(dlsrr_flight *fl, const dlsrr_body3 *body3, const
     if (stats) {
         stats->rhs_evals += fl->ctx.evals;
         stats->out_of_table += fl->ctx.out_of_table;
+        stats->next_step_s = fl->config.integrator == DLSRR_INTEGRATOR_EULER ? 0.0 : fl->next_step;
         stats->steps += fl->config.integrator == DLSRR_INTEGRATOR_EULER
                             ? (unsigned long)ceil((t - state->time_s) / fl->config.euler_dt_s)
                             : fl->steps;

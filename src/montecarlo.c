@@ -13,7 +13,6 @@
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
 
-#include "dlsrr/catalog.h"
 #include "dlsrr/drag.h"
 #include "dlsrr/vehicle.h"
 #include "parallel.h"
@@ -318,12 +317,9 @@ size_t dlsrr_mc_shard_count(size_t n_samples, size_t shard, size_t n_shards)
 
 /* ---- flying the samples ---------------------------------------------------- */
 
-/* Drag tables of the base that come from CSV files: loaded once, shared
- * (read-only) by the threads. The drag keys are names, never drawn at random,
- * so every sample has the base's tables. */
-typedef struct {
-    dlsrr_drag *rocket, *projectile;
-} shared_drag;
+/* The samples' drag tables are the base vehicle's (built in or from CSV
+ * files), loaded once and shared (read-only) by the threads: the drag keys are
+ * names, never drawn at random, so every sample has the base's tables. */
 
 typedef struct {
     dlsrr_flight *flight;
@@ -385,37 +381,28 @@ static void sample_fail(dlsrr_mc_sample *s, dlsrr_status st, const char *msg)
 }
 
 static dlsrr_status fly(worker *w, const dlsrr_scenario *sc, const dlsrr_atmosphere *atm,
-                        const shared_drag *sd, dlsrr_shot_result *res, dlsrr_error *err)
+                        const dlsrr_vehicle *tables, dlsrr_shot_result *res, dlsrr_error *err)
 {
-    /* the vehicle of the sample, with the shared CSV tables in place of its own */
-    if (sd->rocket)
-        snprintf(w->sc->rocket.drag, sizeof w->sc->rocket.drag, "dlsrr30");
-    if (sd->projectile)
-        snprintf(w->sc->projectile.drag, sizeof w->sc->projectile.drag, "europrojectile");
-    dlsrr_vehicle *v = dlsrr_vehicle_alloc(sc, err);
-    if (!v)
-        return err->code ? err->code : DLSRR_EINPUT;
-    if (sd->rocket) {
-        dlsrr_drag_free(v->rocket_drag);
-        v->rocket_drag = NULL;
-        v->rocket.drag = sd->rocket;
-    }
-    if (sd->projectile) {
-        dlsrr_drag_free(v->projectile_drag);
-        v->projectile_drag = NULL;
-        v->projectile.drag = sd->projectile;
-    }
-    /* the thread's flight workspace, reallocated only when the configuration changes */
+    /* the vehicle of the sample, with the base's tables */
+    dlsrr_vehicle vehicle, *v = &vehicle;
+    dlsrr_vehicle_init_shared(v, sc, tables);
+    /* the thread's flight workspace, configured anew only when the configuration
+     * changes (the GSL objects are reallocated only when the method or the
+     * tolerance does) */
     dlsrr_flight_config cf;
     dlsrr_vehicle_flight_config(sc, atm, &cf);
-    if (!w->flight || !flight_config_same(&cf, &w->config)) {
-        dlsrr_flight_free(w->flight);
+    if (!w->flight) {
         w->flight = dlsrr_flight_alloc(&cf, err);
-        w->config = cf;
-        if (!w->flight) {
-            dlsrr_vehicle_free(v);
+        if (!w->flight)
             return err->code ? err->code : DLSRR_ENOMEM;
+        w->config = cf;
+    } else if (!flight_config_same(&cf, &w->config)) {
+        dlsrr_status cs = dlsrr_flight_configure(w->flight, &cf, err);
+        if (cs != DLSRR_OK) {
+            /* the flight keeps its configuration; the next sample compares with it */
+            return cs;
         }
+        w->config = cf;
     }
     /* as dlsrr_run_shot */
     dlsrr_status st = DLSRR_OK;
@@ -431,12 +418,11 @@ static dlsrr_status fly(worker *w, const dlsrr_scenario *sc, const dlsrr_atmosph
     if (st == DLSRR_OK)
         st = dlsrr_shot_run(w->flight, &v->rocket, &v->projectile, &rel,
                             sc->simulation.target_altitude_m, res, NULL, err);
-    dlsrr_vehicle_free(v);
     return st;
 }
 
 static void run_sample(const dlsrr_mc *mc, const dlsrr_scenario *base,
-                       const dlsrr_atmosphere *atm, const shared_drag *sd, worker *w,
+                       const dlsrr_atmosphere *atm, const dlsrr_vehicle *tables, worker *w,
                        size_t index, dlsrr_mc_sample *out)
 {
     memset(out, 0, sizeof *out);
@@ -468,7 +454,7 @@ static void run_sample(const dlsrr_mc *mc, const dlsrr_scenario *base,
         snprintf(err.message, sizeof err.message, "%.*s", (int)sizeof err.message - 1, msg);
     }
     if (st == DLSRR_OK)
-        st = fly(w, w->sc, atm, sd, &out->shot, &err);
+        st = fly(w, w->sc, atm, tables, &out->shot, &err);
     if (st != DLSRR_OK) {
         sample_fail(out, st, err.message);
         return;
@@ -504,16 +490,9 @@ dlsrr_status dlsrr_mc_run(const dlsrr_mc *mc, const dlsrr_scenario *base,
                                j0, j0 + count, shard, n_shards, in_shard);
     if (count == 0)
         return DLSRR_OK;
-    shared_drag sd = {NULL, NULL};
-    dlsrr_drag_interp interp = (dlsrr_drag_interp)base->simulation.drag_interpolation;
-    if (!dlsrr_catalog_drag_find(base->rocket.drag) &&
-        !(sd.rocket = dlsrr_drag_alloc_named(base->rocket.drag, interp, err)))
-        return err ? err->code : DLSRR_EINPUT;
-    if (base->projectile.drag[0] && !dlsrr_catalog_drag_find(base->projectile.drag) &&
-        !(sd.projectile = dlsrr_drag_alloc_named(base->projectile.drag, interp, err))) {
-        dlsrr_drag_free(sd.rocket);
-        return err ? err->code : DLSRR_EINPUT;
-    }
+    dlsrr_vehicle *tables = dlsrr_vehicle_alloc(base, err);
+    if (!tables)
+        return err && err->code ? err->code : DLSRR_EINPUT;
 #ifndef _OPENMP
     (void)n_threads;
 #endif
@@ -523,7 +502,7 @@ dlsrr_status dlsrr_mc_run(const dlsrr_mc *mc, const dlsrr_scenario *base,
         worker w = {NULL, {0}, gsl_rng_alloc(gsl_rng_taus2), malloc(sizeof(dlsrr_scenario))};
         OMP(omp for schedule(dynamic, 4))
         for (size_t j = 0; j < count; j++) {
-            run_sample(mc, base, atm, &sd, &w, shard + (j0 + j) * n_shards, &samples[j]);
+            run_sample(mc, base, atm, tables, &w, shard + (j0 + j) * n_shards, &samples[j]);
             if (samples[j].status != DLSRR_OK)
                 failed++;
         }
@@ -531,8 +510,7 @@ dlsrr_status dlsrr_mc_run(const dlsrr_mc *mc, const dlsrr_scenario *base,
         gsl_rng_free(w.rng);
         free(w.sc);
     }
-    dlsrr_drag_free(sd.rocket);
-    dlsrr_drag_free(sd.projectile);
+    dlsrr_vehicle_free(tables);
     if (n_failed)
         *n_failed = failed;
     return DLSRR_OK;

@@ -40,7 +40,8 @@ static dlsrr_status descend(dlsrr_flight *fl, const dlsrr_projectile *p, dlsrr_s
         body.body.launch_dir_y = st->vy_m_s / v;
         body.launch_dir_z = st3->vz_m_s / v;
     }
-    dlsrr_leg leg = {DLSRR_WATCH_ALTITUDE, target_altitude_m, INFINITY, DLSRR_PHASE_DESCENT};
+    dlsrr_leg leg = {DLSRR_WATCH_ALTITUDE, target_altitude_m, INFINITY, DLSRR_PHASE_DESCENT,
+                     stats ? stats->next_step_s : 0.0};
     st->mass_kg = p->mass_kg;
     st->drag_dv_m_s = 0.0;
     st->thrust_dv_m_s = 0.0;
@@ -112,7 +113,7 @@ dlsrr_status dlsrr_shot_run(dlsrr_flight *fl, const dlsrr_rocket *r, const dlsrr
     dlsrr_geo geo;
     /* Leg 1: the burn, to t_b exactly. */
     if (body.body.thrust_N > 0.0) {
-        dlsrr_leg burn = {DLSRR_WATCH_APOGEE, 0.0, r->burn_time_s, DLSRR_PHASE_BURN};
+        dlsrr_leg burn = {DLSRR_WATCH_APOGEE, 0.0, r->burn_time_s, DLSRR_PHASE_BURN, 0.0};
         s = dlsrr_flight_run3(fl, &body, &burn, &st3, &fired, series, &res->stats, err);
         if (s != DLSRR_OK)
             return s;
@@ -141,7 +142,8 @@ dlsrr_status dlsrr_shot_run(dlsrr_flight *fl, const dlsrr_rocket *r, const dlsrr
     /* Leg 2: the coast, to apogee. */
     body.body.thrust_N = 0.0;
     body.body.mass_flow_kg_s = 0.0;
-    dlsrr_leg coast = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST};
+    dlsrr_leg coast = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST,
+                       res->stats.next_step_s};
     if (geo.vertical_speed_m_s > 0.0) {
         s = dlsrr_flight_run3(fl, &body, &coast, &st3, &fired, series, &res->stats, err);
         if (s != DLSRR_OK)

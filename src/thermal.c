@@ -387,7 +387,7 @@ static dlsrr_status convective(equilibrium_ctx *e, double T_w, double *q)
 static double net_flux(double T_w, void *params)
 {
     equilibrium_ctx *e = params;
-    double q;
+    double q = 0.0;
     dlsrr_status st = convective(e, T_w, &q);
     if (st) {
         if (!e->st)
@@ -594,7 +594,7 @@ typedef struct {
 static int heat_sink_rhs(double t, const double y[], double dydt[], void *params)
 {
     heat_sink_ctx *h = params;
-    double q, cp;
+    double q = 0.0, cp = 0.0;
     dlsrr_status st = h->flux(t, y[0], h->ctx, &q, h->err);
     if (!st)
         st = dlsrr_thermal_wall_cp(h->c, y[0], &cp, h->err);

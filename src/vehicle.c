@@ -5,32 +5,16 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "dlsrr/catalog.h"
 
-dlsrr_vehicle *dlsrr_vehicle_alloc(const dlsrr_scenario *sc, dlsrr_error *err)
+/* The projectile's catalogue entry (NULL for a custom type), caliber, mass and
+ * drag table name: the scenario's own where given, else the type's. */
+static const char *projectile_of(const dlsrr_scenario *sc, double *d_m, double *m_kg)
 {
-    if (dlsrr_scenario_check(sc, err) != DLSRR_OK)
-        return NULL;
-    dlsrr_vehicle *v = calloc(1, sizeof *v);
-    if (!v) {
-        dlsrr_error_set(err, DLSRR_ENOMEM, "vehicle: out of memory");
-        return NULL;
-    }
-    dlsrr_drag_interp interp = (dlsrr_drag_interp)sc->simulation.drag_interpolation;
-    v->rocket_drag = dlsrr_drag_alloc_named(sc->rocket.drag, interp, err);
-    if (!v->rocket_drag)
-        goto fail;
-    v->rocket.mass_kg = sc->rocket.mass_kg;
-    v->rocket.diameter_m = sc->rocket.diameter_m;
-    v->rocket.propellant_fraction = sc->rocket.propellant_fraction;
-    v->rocket.exhaust_velocity_m_s = sc->rocket.exhaust_velocity_m_s;
-    v->rocket.burn_time_s = sc->rocket.burn_time_s;
-    v->rocket.drag = v->rocket_drag;
-    v->rocket.drag_scale = sc->rocket.drag_scale;
-
-    const char *type = dlsrr_projectile_type_name(sc->projectile.type);
-    const dlsrr_catalog_projectile *cp = dlsrr_catalog_projectile_find(type);
+    const dlsrr_catalog_projectile *cp =
+        dlsrr_catalog_projectile_find(dlsrr_projectile_type_name(sc->projectile.type));
     double d = sc->projectile.diameter_m, m = sc->projectile.mass_kg;
     const char *drag = sc->projectile.drag;
     if (cp) {
@@ -42,22 +26,62 @@ dlsrr_vehicle *dlsrr_vehicle_alloc(const dlsrr_scenario *sc, dlsrr_error *err)
         if (!*drag)
             drag = cp->drag;
     }
-    v->projectile_drag = dlsrr_drag_alloc_named(drag, interp, err);
-    if (!v->projectile_drag)
-        goto fail;
+    *d_m = d;
+    *m_kg = m;
+    return drag;
+}
+
+/* Everything but the tables' ownership. */
+static void fill(dlsrr_vehicle *v, const dlsrr_scenario *sc, const dlsrr_drag *rocket_drag,
+                 const dlsrr_drag *projectile_drag)
+{
+    double d, m;
+    projectile_of(sc, &d, &m);
+    v->rocket.mass_kg = sc->rocket.mass_kg;
+    v->rocket.diameter_m = sc->rocket.diameter_m;
+    v->rocket.propellant_fraction = sc->rocket.propellant_fraction;
+    v->rocket.exhaust_velocity_m_s = sc->rocket.exhaust_velocity_m_s;
+    v->rocket.burn_time_s = sc->rocket.burn_time_s;
+    v->rocket.drag = rocket_drag;
+    v->rocket.drag_scale = sc->rocket.drag_scale;
     v->projectile.mass_kg = m;
     v->projectile.diameter_m = d;
-    v->projectile.drag = v->projectile_drag;
+    v->projectile.drag = projectile_drag;
     v->projectile.drag_scale = sc->projectile.drag_scale;
-    snprintf(v->projectile_name, sizeof v->projectile_name, "%s", type);
-
+    snprintf(v->projectile_name, sizeof v->projectile_name, "%s",
+             dlsrr_projectile_type_name(sc->projectile.type));
     v->release.altitude_m = sc->release.altitude_m;
     v->release.speed_m_s = sc->release.speed_m_s;
     v->release.angle_deg = sc->release.angle_optimal ? NAN : sc->release.angle_deg;
+}
+
+dlsrr_vehicle *dlsrr_vehicle_alloc(const dlsrr_scenario *sc, dlsrr_error *err)
+{
+    if (dlsrr_scenario_check(sc, err) != DLSRR_OK)
+        return NULL;
+    dlsrr_vehicle *v = calloc(1, sizeof *v);
+    if (!v) {
+        dlsrr_error_set(err, DLSRR_ENOMEM, "vehicle: out of memory");
+        return NULL;
+    }
+    dlsrr_drag_interp interp = (dlsrr_drag_interp)sc->simulation.drag_interpolation;
+    double d, m;
+    v->rocket_drag = dlsrr_drag_alloc_named(sc->rocket.drag, interp, err);
+    if (v->rocket_drag)
+        v->projectile_drag = dlsrr_drag_alloc_named(projectile_of(sc, &d, &m), interp, err);
+    if (!v->rocket_drag || !v->projectile_drag) {
+        dlsrr_vehicle_free(v);
+        return NULL;
+    }
+    fill(v, sc, v->rocket_drag, v->projectile_drag);
     return v;
-fail:
-    dlsrr_vehicle_free(v);
-    return NULL;
+}
+
+void dlsrr_vehicle_init_shared(dlsrr_vehicle *v, const dlsrr_scenario *sc,
+                               const dlsrr_vehicle *tables)
+{
+    memset(v, 0, sizeof *v);
+    fill(v, sc, tables->rocket.drag, tables->projectile.drag);
 }
 
 void dlsrr_vehicle_free(dlsrr_vehicle *v)

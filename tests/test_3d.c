@@ -2,11 +2,15 @@
  * Earth models (src/earth.c).
  *
  *  - The 2-D reduction: over a flat Earth with constant g and no wind, the
- *    shot at 54 deg reproduces the numbers the 2-D model gave before the third
- *    dimension was added (recorded with `dlsrr shot --set release.angle_deg=54
- *    --format json` at commit 7656064, printed to 17 digits), to 1e-12 relative
- *    (the same build gives them bit for bit: round-off of another compiler is
- *    all the tolerance is for); the heading does not change them, bit for bit;
+ *    shot at 54 deg reproduces the numbers of the 2-D model (first recorded
+ *    with `dlsrr shot --set release.angle_deg=54 --format json` at commit
+ *    7656064, before the third dimension was added; recorded again, the same
+ *    way, when the driver's kink handling changed: the kink crossing check and
+ *    the step kept across a shortened step, the loss integrals' error scale,
+ *    and the atmosphere's density table; printed to 17 digits), to 1e-12
+ *    relative (the same build gives them bit for bit: round-off of another
+ *    compiler is all the tolerance is for); the heading does not change them,
+ *    bit for bit;
  *    and the 9-component system (forced by a crossrange offset) integrates the
  *    first seven components bit for bit as the planar one.
  *  - Wind: a crosswind from the left drifts the projectile alone to the right
@@ -107,24 +111,24 @@ static void test_reduces_to_2d(void **state)
     dlsrr_shot_result r = shot(sets);
     /* the 2-D model's numbers (see the top of this file) */
     const double rel = 1e-12;
-    CHECK_REL(r.burnout.altitude_m, 32950.678277682426, rel);
-    CHECK_REL(r.burnout.downrange_m, 20689.314855058525, rel);
-    CHECK_REL(r.burnout.speed_m_s, 1653.47282437859, rel);
-    CHECK_REL(r.apogee.time_s, 140.27329355737382, rel);
-    CHECK_REL(r.apogee.altitude_m, 92617.82090635975, rel);
-    CHECK_REL(r.apogee.downrange_m, 157343.1612614782, rel);
-    CHECK_REL(r.apogee.speed_m_s, 1238.7055962593256, rel);
-    CHECK_REL(r.losses.velocity_gain_m_s, 1455.6090790711226, rel);
-    CHECK_REL(r.losses.drag_loss_m_s, 98.12390177766257, rel);
-    CHECK_REL(r.losses.gravity_loss_m_s, 92.38657920130913, 1e-10);
-    CHECK_REL(r.impact.time_s, 278.6181796584181, rel);
-    CHECK_REL(r.impact.range_m, 327484.97162386315, rel);
-    CHECK_REL(r.impact.speed_m_s, 1550.0670827334905, rel);
-    CHECK_REL(r.impact.angle_deg, 47.82536674368006, rel);
-    CHECK_REL(r.impact.descent_drag_loss_m_s, 287.218302845607, rel);
+    CHECK_REL(r.burnout.altitude_m, 32950.67830637426, rel);
+    CHECK_REL(r.burnout.downrange_m, 20689.314830701227, rel);
+    CHECK_REL(r.burnout.speed_m_s, 1653.4728233439162, rel);
+    CHECK_REL(r.apogee.time_s, 140.27329328705036, rel);
+    CHECK_REL(r.apogee.altitude_m, 92617.82055741487, rel);
+    CHECK_REL(r.apogee.downrange_m, 157343.1601384496, rel);
+    CHECK_REL(r.apogee.speed_m_s, 1238.7055901740027, rel);
+    CHECK_REL(r.losses.velocity_gain_m_s, 1455.6090785771983, rel);
+    CHECK_REL(r.losses.drag_loss_m_s, 98.1239072350214, rel);
+    CHECK_REL(r.losses.gravity_loss_m_s, 92.38657945925615, 1e-10);
+    CHECK_REL(r.impact.time_s, 278.61817912746557, rel);
+    CHECK_REL(r.impact.range_m, 327484.9693465768, rel);
+    CHECK_REL(r.impact.speed_m_s, 1550.0670917869986, rel);
+    CHECK_REL(r.impact.angle_deg, 47.82536678349315, rel);
+    CHECK_REL(r.impact.descent_drag_loss_m_s, 287.2182876953417, rel);
     assert_true(r.impact.crossrange_m == 0.0);
-    assert_int_equal(r.stats.rhs_evals, 941);
-    assert_int_equal(r.stats.steps, 134);
+    assert_int_equal(r.stats.rhs_evals, 695);
+    assert_int_equal(r.stats.steps, 86);
     /* the heading changes nothing over a flat Earth in still air */
     const char *const north[] = {"release.angle_deg=54", "release.heading_deg=0", NULL};
     const char *const sw[] = {"release.angle_deg=54", "release.heading_deg=217.5", NULL};
@@ -154,8 +158,8 @@ static void test_3d_system_matches_planar(void **state)
     dlsrr_body3 body3 = {body, 0.0, 1.0};
     dlsrr_state s2 = {0.0, 0.0, 12000.0, 500.0 * cos(a), 500.0 * sin(a), 300.0, 0.0, 0.0};
     dlsrr_state3 s3 = {s2, 1234.5, 0.0};
-    dlsrr_leg legs[2] = {{DLSRR_WATCH_APOGEE, 0.0, 30.0, DLSRR_PHASE_BURN},
-                         {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST}};
+    dlsrr_leg legs[2] = {{DLSRR_WATCH_APOGEE, 0.0, 30.0, DLSRR_PHASE_BURN, 0.0},
+                         {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST, 0.0}};
     for (int k = 0; k < 2; k++) {
         unsigned f2, f3;
         dlsrr_flight_stats st2 = {0}, st3 = {0};
@@ -304,7 +308,7 @@ static void test_round_earth_apogee_and_energy(void **state)
     dlsrr_state3 s = {{0.0, 0.0, 20000.0, v0 * cos(a), v0 * sin(a), 100.0, 0.0, 0.0}, 0.0, 0.0};
     const double r0[3] = {0.0, 20000.0, 0.0};
     double en0 = 0.5 * v0 * v0 + dlsrr_earth_potential(e, r0);
-    dlsrr_leg coast = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST};
+    dlsrr_leg coast = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST, 0.0};
     unsigned fired;
     assert_int_equal(dlsrr_flight_run3(fl, &b, &coast, &s, &fired, NULL, NULL, &err), DLSRR_OK);
     assert_int_equal(fired, DLSRR_WATCH_APOGEE);
@@ -321,7 +325,7 @@ static void test_round_earth_apogee_and_energy(void **state)
     CHECK_REL(g.altitude_m + DLSRR_EARTH_RADIUS_M, sma * (1.0 + ecc), 1e-9);
     assert_true(fabs(g.crossrange_m) < 1e-6);
     /* and down to an altitude, along the same ellipse */
-    dlsrr_leg down = {DLSRR_WATCH_ALTITUDE, 20000.0, INFINITY, DLSRR_PHASE_DESCENT};
+    dlsrr_leg down = {DLSRR_WATCH_ALTITUDE, 20000.0, INFINITY, DLSRR_PHASE_DESCENT, 0.0};
     assert_int_equal(dlsrr_flight_run3(fl, &b, &down, &s, &fired, NULL, NULL, &err), DLSRR_OK);
     assert_int_equal(fired, DLSRR_WATCH_ALTITUDE);
     dlsrr_flight_geo(fl, &s, &g);
@@ -421,7 +425,7 @@ static void fly_round(int model, double omega, dlsrr_state3 *s)
     dlsrr_state3 s0 = {{0.0, 0.0, 15000.0, 1500.0 * cos(a), 1500.0 * sin(a), 100.0, 0.0, 0.0},
                        0.0, 0.0};
     *s = s0;
-    dlsrr_leg leg = {DLSRR_WATCH_ALTITUDE, 0.0, INFINITY, DLSRR_PHASE_DESCENT};
+    dlsrr_leg leg = {DLSRR_WATCH_ALTITUDE, 0.0, INFINITY, DLSRR_PHASE_DESCENT, 0.0};
     unsigned fired;
     assert_int_equal(dlsrr_flight_run3(fl, &b, &leg, s, &fired, NULL, NULL, &err), DLSRR_OK);
     assert_int_equal(fired, DLSRR_WATCH_ALTITUDE);

@@ -18,6 +18,7 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,6 +26,7 @@
 #include <unistd.h>
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_interp.h>
 
 #include "dlsrr/drag.h"
 
@@ -181,6 +183,37 @@ static void test_cursor_any_order(void **state)
             fail_msg("Mach %g: %.17g without cursor, %.17g with", ms[i], a, b);
     }
     dlsrr_drag_free(d);
+}
+
+/* The linear evaluation (GSL's segment search, the reciprocal of each segment's
+ * width kept) is GSL's own linear interpolation (gsl_interp_linear,
+ * gsl_interp_eval_e) to round-off: within 4 ulp of Cd at 20,000 Mach numbers
+ * across each built-in table. */
+static void test_linear_is_gsl_linear(void **state)
+{
+    (void)state;
+    const char *const names[] = {"dlsrr30", "hpv", "europrojectile"};
+    for (size_t k = 0; k < 3; k++) {
+        dlsrr_drag *d = named(names[k], DLSRR_DRAG_LINEAR);
+        const double *m = dlsrr_drag_mach(d), *cd = dlsrr_drag_cd(d);
+        size_t n = dlsrr_drag_size(d);
+        gsl_interp *g = gsl_interp_alloc(gsl_interp_linear, n);
+        assert_non_null(g);
+        assert_int_equal(gsl_interp_init(g, m, cd, n), GSL_SUCCESS);
+        dlsrr_drag_cursor cursor;
+        memset(&cursor, 0, sizeof cursor);
+        double worst = 0.0;
+        for (int i = 0; i <= 20000; i++) {
+            double mach = m[0] + (m[n - 1] - m[0]) * i / 20000.0, ours, ref;
+            dlsrr_drag_eval(d, mach, &cursor, &ours);
+            assert_int_equal(gsl_interp_eval_e(g, m, cd, mach, NULL, &ref), GSL_SUCCESS);
+            worst = fmax(worst, fabs(ours - ref) / ref);
+        }
+        if (!(worst <= 4.0 * DBL_EPSILON))
+            fail_msg("%s: the linear Cd differs from GSL's by %.3g relative", names[k], worst);
+        gsl_interp_free(g);
+        dlsrr_drag_free(d);
+    }
 }
 
 /* ERRATA 2: the Europrojectile table has a node at Mach 7.50 (printed 7.05). */
@@ -483,6 +516,7 @@ int main(void)
         cmocka_unit_test(test_tables_reproduce_paper_at_nodes),
         cmocka_unit_test(test_linear_between_nodes),
         cmocka_unit_test(test_cursor_any_order),
+        cmocka_unit_test(test_linear_is_gsl_linear),
         cmocka_unit_test(test_europrojectile_errata2),
         cmocka_unit_test(test_out_of_table_holds_end_value),
         cmocka_unit_test(test_steffen_monotone_through_nodes),

@@ -34,6 +34,7 @@
 #include "dlsrr/series.h"
 #include "dlsrr/shot.h"
 #include "dlsrr/vehicle.h"
+#include "dlsrr/wind.h"
 
 #include "check.h"
 
@@ -146,7 +147,7 @@ static void test_parabola(void **state)
     dlsrr_state s = {0.0, 0.0, y0, vx0, vy0, 100.0, 0.0, 0.0};
     dlsrr_series *series = dlsrr_series_alloc(16);
     unsigned fired = 99;
-    dlsrr_leg up = {DLSRR_WATCH_APOGEE | DLSRR_WATCH_ALTITUDE, yT, INFINITY, DLSRR_PHASE_COAST};
+    dlsrr_leg up = {DLSRR_WATCH_APOGEE | DLSRR_WATCH_ALTITUDE, yT, INFINITY, DLSRR_PHASE_COAST, 0.0};
     run_ok(fl, &b, &up, &s, &fired, series);
     assert_int_equal(fired, DLSRR_WATCH_APOGEE);
     double ta = vy0 / G0, ha = y0 + vy0 * vy0 / (2.0 * G0);
@@ -159,7 +160,7 @@ static void test_parabola(void **state)
     assert_true(s.mass_kg == 100.0);
     assert_true(s.drag_dv_m_s == 0.0 && s.thrust_dv_m_s == 0.0);
 
-    dlsrr_leg down = {DLSRR_WATCH_ALTITUDE, yT, INFINITY, DLSRR_PHASE_DESCENT};
+    dlsrr_leg down = {DLSRR_WATCH_ALTITUDE, yT, INFINITY, DLSRR_PHASE_DESCENT, 0.0};
     run_ok(fl, &b, &down, &s, &fired, series);
     assert_int_equal(fired, DLSRR_WATCH_ALTITUDE);
     double ti = (vy0 + sqrt(vy0 * vy0 + 2.0 * G0 * (y0 - yT))) / G0;
@@ -197,7 +198,7 @@ static void test_tsiolkovsky_zero_g(void **state)
         double v0 = k ? 0.0 : 500.0, ang = k ? 30.0 : 54.0;
         dlsrr_body b = {0.07, FX.zero, mdot * ve, mdot, cos(ang * PI / 180), sin(ang * PI / 180)};
         dlsrr_state s = state_at(12000.0, v0, ang, m0);
-        dlsrr_leg burn = {0, 0.0, tb, DLSRR_PHASE_BURN};
+        dlsrr_leg burn = {0, 0.0, tb, DLSRR_PHASE_BURN, 0.0};
         unsigned fired = 99;
         run_ok(fl, &b, &burn, &s, &fired, NULL);
         assert_int_equal(fired, 0);
@@ -225,8 +226,8 @@ static void test_energy_conservation(void **state)
     dlsrr_series *series = dlsrr_series_alloc(16);
     const double e0 = G0 * s.altitude_m + 0.5 * 1500.0 * 1500.0;
     unsigned fired;
-    dlsrr_leg up = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST};
-    dlsrr_leg down = {DLSRR_WATCH_ALTITUDE, 0.0, INFINITY, DLSRR_PHASE_DESCENT};
+    dlsrr_leg up = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST, 0.0};
+    dlsrr_leg down = {DLSRR_WATCH_ALTITUDE, 0.0, INFINITY, DLSRR_PHASE_DESCENT, 0.0};
     run_ok(fl, &b, &up, &s, &fired, series);
     assert_int_equal(fired, DLSRR_WATCH_APOGEE);
     run_ok(fl, &b, &down, &s, &fired, series);
@@ -347,7 +348,7 @@ static void test_burnout_at_tb_exactly(void **state)
                 dlsrr_body b = {0.25 * PI * 0.09, FX.dlsrr30, mdot * 2100.0, mdot, 0.6, 0.8};
                 dlsrr_state s = state_at(12000.0, 500.0, 54.0, 300.0);
                 dlsrr_series *series = dlsrr_series_alloc(16);
-                dlsrr_leg burn = {DLSRR_WATCH_APOGEE, 0.0, tb, DLSRR_PHASE_BURN};
+                dlsrr_leg burn = {DLSRR_WATCH_APOGEE, 0.0, tb, DLSRR_PHASE_BURN, 0.0};
                 unsigned fired = 99;
                 run_ok(fl, &b, &burn, &s, &fired, series);
                 assert_int_equal(fired, 0);
@@ -429,13 +430,13 @@ static void test_events_located(void **state)
     dlsrr_flight *fl = flight_with(G0, 1e-8, DLSRR_INTEGRATOR_ADAPTIVE, 0.1);
     dlsrr_body b = {0.25 * PI * 0.09, FX.dlsrr30, 0.0, 0.0, 1.0, 0.0};
     dlsrr_state s = state_at(12000.0, 1600.0, 45.0, 150.0);
-    dlsrr_leg up = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST};
+    dlsrr_leg up = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST, 0.0};
     unsigned fired;
     run_ok(fl, &b, &up, &s, &fired, NULL);
     assert_int_equal(fired, DLSRR_WATCH_APOGEE);
     CHECK_ABS(s.vy_m_s, 0.0, 1e-6);
     assert_true(s.drag_dv_m_s > 0.0);
-    dlsrr_leg down = {DLSRR_WATCH_ALTITUDE, 3000.0, INFINITY, DLSRR_PHASE_DESCENT};
+    dlsrr_leg down = {DLSRR_WATCH_ALTITUDE, 3000.0, INFINITY, DLSRR_PHASE_DESCENT, 0.0};
     run_ok(fl, &b, &down, &s, &fired, NULL);
     assert_int_equal(fired, DLSRR_WATCH_ALTITUDE);
     CHECK_ABS(s.altitude_m, 3000.0, 1e-6);
@@ -483,7 +484,7 @@ static void test_time_cap(void **state)
         assert_non_null(fl);
         dlsrr_body b = {0.07, FX.dlsrr30, 0.0, 0.0, 1.0, 0.0};
         dlsrr_state s = state_at(12000.0, 500.0, 54.0, 100.0);
-        dlsrr_leg up = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST};
+        dlsrr_leg up = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST, 0.0};
         unsigned fired = 0;
         dlsrr_error err;
         dlsrr_error_clear(&err);
@@ -533,7 +534,7 @@ static void test_rerun_bit_identical(void **state)
     /* one flight object reused after other legs gives the same leg */
     dlsrr_flight *fl = flight_with(G0, 1e-8, DLSRR_INTEGRATOR_ADAPTIVE, 0.1);
     dlsrr_body body = {0.25 * PI * 0.09, FX.dlsrr30, 0.0, 0.0, 1.0, 0.0};
-    dlsrr_leg up = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST};
+    dlsrr_leg up = {DLSRR_WATCH_APOGEE, 0.0, INFINITY, DLSRR_PHASE_COAST, 0.0};
     dlsrr_state x = state_at(12000.0, 1500.0, 50.0, 150.0), y = x, z = state_at(20000, 900, 20, 80);
     unsigned fired;
     run_ok(fl, &body, &up, &x, &fired, NULL);
@@ -542,6 +543,127 @@ static void test_rerun_bit_identical(void **state)
     if (memcmp(&x, &y, sizeof x) != 0)
         fail_msg("a reused flight object flies the same leg differently");
     dlsrr_flight_free(fl);
+}
+
+/* --- reconfiguration (the Monte Carlo worker's path) --- */
+
+/* One shot of the default vehicle at 54 deg on flight fl. */
+static dlsrr_shot_result shot_on(dlsrr_flight *fl, const dlsrr_vehicle *v)
+{
+    dlsrr_release rel = v->release;
+    rel.angle_deg = 54.0;
+    dlsrr_shot_result r;
+    memset(&r, 0, sizeof r);
+    dlsrr_error err;
+    dlsrr_error_clear(&err);
+    dlsrr_status st = dlsrr_shot_run(fl, &v->rocket, &v->projectile, &rel, 0.0, &r, NULL, &err);
+    if (st != DLSRR_OK)
+        fail_msg("dlsrr_shot_run: status %d: %s", st, err.message);
+    return r;
+}
+
+/* dlsrr_flight_configure gives the flight a freshly allocated one's results,
+ * bit for bit, from any previous configuration (another method, tolerance,
+ * heading, density scale, wind, Earth); one it refuses leaves the flight as it
+ * was. And dlsrr_vehicle_init_shared is dlsrr_vehicle_alloc with borrowed
+ * tables. */
+static void test_configure_is_fresh_alloc(void **state)
+{
+    (void)state;
+    dlsrr_scenario sc;
+    default_scenario(&sc);
+    dlsrr_error err;
+    dlsrr_error_clear(&err);
+    dlsrr_vehicle *v = dlsrr_vehicle_alloc(&sc, &err);
+    assert_non_null(v);
+    dlsrr_flight_config base;
+    dlsrr_vehicle_flight_config(&sc, FX.atm, &base);
+    dlsrr_flight *fresh = dlsrr_flight_alloc(&base, &err);
+    assert_non_null(fresh);
+    dlsrr_shot_result want = shot_on(fresh, v);
+
+    dlsrr_flight_config other[4];
+    for (int k = 0; k < 4; k++)
+        other[k] = base;
+    other[0].method = DLSRR_METHOD_RK8PD;
+    other[0].rtol = 1e-6;
+    other[1].earth.heading_deg = 30.0;
+    other[1].density_scale = 1.1;
+    other[2].wind_model = DLSRR_WIND_CONSTANT;
+    other[2].wind_speed_m_s = 20.0;
+    other[2].wind_from_deg = 0.0;
+    other[3].earth.model = DLSRR_EARTH_ROTATING;
+    other[3].earth.gravity = DLSRR_GRAVITY_J2;
+    for (int k = 0; k < 4; k++) {
+        dlsrr_flight *fl = dlsrr_flight_alloc(&other[k], &err);
+        assert_non_null(fl);
+        dlsrr_shot_result before = shot_on(fl, v);
+        if (before.impact.range_m == want.impact.range_m)
+            fail_msg("configuration %d flies the base's range: not a different one", k);
+        assert_int_equal(dlsrr_flight_configure(fl, &base, &err), DLSRR_OK);
+        dlsrr_shot_result got = shot_on(fl, v);
+        if (memcmp(&got, &want, sizeof got) != 0)
+            fail_msg("configuration %d reconfigured: range %.17g, fresh %.17g", k,
+                     got.impact.range_m, want.impact.range_m);
+        /* refused: nothing changes */
+        dlsrr_flight_config bad = other[k];
+        bad.density_scale = -1.0;
+        dlsrr_error_clear(&err);
+        assert_int_equal(dlsrr_flight_configure(fl, &bad, &err), DLSRR_EINPUT);
+        assert_non_null(strstr(err.message, "density scale"));
+        got = shot_on(fl, v);
+        if (memcmp(&got, &want, sizeof got) != 0)
+            fail_msg("configuration %d: a refused configure changed the flight", k);
+        dlsrr_flight_free(fl);
+    }
+
+    dlsrr_vehicle shared;
+    assert_int_equal(dlsrr_scenario_set(&sc, "rocket.mass_kg=320", &err), DLSRR_OK);
+    assert_int_equal(dlsrr_scenario_set(&sc, "projectile.density_kg_m3=18000", &err), DLSRR_OK);
+    dlsrr_vehicle *own = dlsrr_vehicle_alloc(&sc, &err);
+    assert_non_null(own);
+    dlsrr_vehicle_init_shared(&shared, &sc, v);
+    assert_null(shared.rocket_drag);
+    assert_null(shared.projectile_drag);
+    assert_ptr_equal(shared.rocket.drag, v->rocket.drag);
+    assert_ptr_equal(shared.projectile.drag, v->projectile.drag);
+    shared.rocket.drag = own->rocket.drag;
+    shared.projectile.drag = own->projectile.drag;
+    if (memcmp(&shared.rocket, &own->rocket, sizeof shared.rocket) != 0 ||
+        memcmp(&shared.projectile, &own->projectile, sizeof shared.projectile) != 0 ||
+        memcmp(&shared.release, &own->release, sizeof shared.release) != 0 ||
+        strcmp(shared.projectile_name, own->projectile_name) != 0)
+        fail_msg("dlsrr_vehicle_init_shared differs from dlsrr_vehicle_alloc");
+    assert_true(shared.rocket.mass_kg == 320.0);
+    dlsrr_vehicle_free(own);
+    dlsrr_flight_free(fresh);
+    dlsrr_vehicle_free(v);
+}
+
+/* A kink whose jump is huge (a motor that burns 99 % or more of the rocket:
+ * the drag acceleration at burnout is 50 to 5000 times the default's) is still
+ * reached in a few steps: the driver does not creep up on it in ever smaller
+ * steps (regression: the sample with the fraction 0.99080643826164305, drawn
+ * by `dlsrr mc --seed 9 --samples 40 --vary-random
+ * rocket.propellant_fraction=uniform:0.5:1.5`, once did; now it would fail
+ * with the step cap's error after 10^6 steps instead of running on). */
+static void test_huge_kink_jump_terminates(void **state)
+{
+    (void)state;
+    const char *const fractions[] = {"rocket.propellant_fraction=0.99",
+                                     "rocket.propellant_fraction=0.99080643826164305",
+                                     "rocket.propellant_fraction=0.9999"};
+    for (int k = 0; k < 3; k++) {
+        dlsrr_scenario sc;
+        default_scenario(&sc);
+        dlsrr_error err;
+        assert_int_equal(dlsrr_scenario_set(&sc, fractions[k], &err), DLSRR_OK);
+        dlsrr_shot_result r = shot_of(&sc, NULL);
+        print_message("%s: %lu RHS evaluations, %lu steps\n", fractions[k], r.stats.rhs_evals,
+                      r.stats.steps);
+        if (!(r.stats.rhs_evals < 5000))
+            fail_msg("%s: %lu RHS evaluations", fractions[k], r.stats.rhs_evals);
+    }
 }
 
 int main(void)
@@ -559,6 +681,8 @@ int main(void)
         cmocka_unit_test(test_series_grid),
         cmocka_unit_test(test_time_cap),
         cmocka_unit_test(test_rerun_bit_identical),
+        cmocka_unit_test(test_configure_is_fresh_alloc),
+        cmocka_unit_test(test_huge_kink_jump_terminates),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

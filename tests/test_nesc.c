@@ -84,7 +84,7 @@ static void fly(dlsrr_earth_config *earth, dlsrr_state3 *s, dlsrr_geo out[3],
         fail_msg("%s", err.message);
     dlsrr_body3 body = {{0.1963495 * FT * FT, drag, 0.0, 0.0, 1.0, 0.0}, 0.0, 1.0};
     for (int k = 0; k < 3; k++) {
-        dlsrr_leg leg = {0, 0.0, 10.0 * (k + 1), DLSRR_PHASE_DESCENT};
+        dlsrr_leg leg = {0, 0.0, 10.0 * (k + 1), DLSRR_PHASE_DESCENT, 0.0};
         unsigned fired;
         if (dlsrr_flight_run3(fl, &body, &leg, s, &fired, NULL, NULL, &err) != DLSRR_OK)
             fail_msg("%s", err.message);

@@ -123,7 +123,7 @@ static void fly_over(const dlsrr_earth_config *planet, double heading_deg, doubl
                       0.0,
                       0.0};
     for (int k = 0; k < 3; k++) {
-        dlsrr_leg leg = {0, 0.0, 10.0 * (k + 1), DLSRR_PHASE_DESCENT};
+        dlsrr_leg leg = {0, 0.0, 10.0 * (k + 1), DLSRR_PHASE_DESCENT, 0.0};
         unsigned fired;
         if (dlsrr_flight_run3(fl, &body, &leg, &s, &fired, NULL, NULL, &err) != DLSRR_OK)
             fail_msg("%s", err.message);

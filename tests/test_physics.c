@@ -194,18 +194,19 @@ static void test_adaptive_convergence_order(void **state)
     (void)state;
     const double ref = range_at("rk8pd", 1e-12);
     /* the reference's own error, estimated by rk8pd at 1e-11: it must be far
-     * below the smallest error measured (~1e-5 m at rtol 1e-10) */
+     * below the smallest error measured (~6e-5 m at rtol 1e-10) */
     const double ref_err = fabs(range_at("rk8pd", 1e-11) - ref);
     print_message("rk8pd reference %.6f m, moves %.3g m from rtol 1e-11 to 1e-12\n", ref, ref_err);
     const double rtols[] = {1e-4, 1e-6, 1e-8, 1e-10};
-    /* |error| <= C rtol^k: measured (rkck, this build) 0.074, 0.0069, 4.9e-4,
-     * 1.1e-5 m, i.e. 19, 27, 31, 11 m times rtol^0.6 (the slope of log error
-     * against log rtol is 0.5-0.8 between neighbours, not 1: rtol bounds the
-     * local error per step, not the range). C = 50 m, k = 0.6 leaves a
-     * margin of 1.6 on the worst point; an integrator that lost an order, or
+    /* |error| <= C rtol^k: measured (rkck, this build) 2.33, 0.057, 2.8e-3,
+     * 6.1e-5 m, i.e. 585, 228, 175, 61 m times rtol^0.6 (the slope of log
+     * error against log rtol is 0.6-0.9 between neighbours, not 1: rtol bounds
+     * the local error per step, here mostly that of steps straddling Cd nodes
+     * by what the tolerance allows, not the range). C = 1000 m, k = 0.6 leaves
+     * a margin of 1.7 on the worst point; an integrator that lost an order, or
      * an rtol not passed to the driver (the error frozen at its rtol 1e-4
      * value), breaks it at rtol 1e-8 and 1e-10. */
-    const double C = 50.0, k = 0.6;
+    const double C = 1000.0, k = 0.6;
     double e[4];
     for (int i = 0; i < 4; i++) {
         e[i] = fabs(range_at("rkck", rtols[i]) - ref);

@@ -71,7 +71,7 @@ typedef struct {
     double wind_speed_m_s;               /* DLSRR_WIND_CONSTANT */
     double wind_from_deg;                /* DLSRR_WIND_CONSTANT: blowing from, cw from north */
     const char *wind_table;              /* DLSRR_WIND_TABLE: CSV path, read (only) by
-                                            dlsrr_flight_alloc */
+                                            dlsrr_flight_alloc/_configure */
 } dlsrr_flight_config;
 
 /* The defaults: rkck, rtol 1e-8, g = 9.80665, dt 0.1 s, cap 3600 s, kink stepping on;
@@ -140,17 +140,29 @@ typedef struct {
     double target_altitude_m;    /* for DLSRR_WATCH_ALTITUDE */
     double t_end_s;              /* the leg ends here if no event comes first */
     dlsrr_phase phase;           /* recorded in the series */
+    double first_step_s;         /* adaptive: the first trial step; 0 (or less): 1 s. A leg
+                                    that continues another passes the other's
+                                    dlsrr_flight_stats.next_step_s */
 } dlsrr_leg;
 
 typedef struct {
     unsigned long rhs_evals;     /* right-hand-side evaluations */
     unsigned long steps;         /* accepted steps */
     unsigned long out_of_table;  /* RHS evaluations whose Mach was outside the Cd table */
+    double next_step_s;          /* adaptive: the step the controller asks for at the end of
+                                    the latest leg (not summed) */
 } dlsrr_flight_stats;
 
 typedef struct dlsrr_flight dlsrr_flight;
 
 dlsrr_flight *dlsrr_flight_alloc(const dlsrr_flight_config *config, dlsrr_error *err);
+/* Gives an allocated flight a new configuration, as if freed and allocated
+ * again, but reusing its GSL step and control objects when the method and the
+ * tolerance are unchanged (a Monte Carlo worker changes the heading, the
+ * density scale or the wind from sample to sample). Everything is checked
+ * before anything changes: on an error the flight keeps its configuration. */
+dlsrr_status dlsrr_flight_configure(dlsrr_flight *flight, const dlsrr_flight_config *config,
+                                    dlsrr_error *err);
 void dlsrr_flight_free(dlsrr_flight *flight);
 const dlsrr_flight_config *dlsrr_flight_get_config(const dlsrr_flight *flight);
 

@@ -24,6 +24,14 @@ typedef struct {
 dlsrr_vehicle *dlsrr_vehicle_alloc(const dlsrr_scenario *sc, dlsrr_error *err);
 void dlsrr_vehicle_free(dlsrr_vehicle *v);
 
+/* The vehicle of `sc` with the drag tables of `tables` (borrowed, not copied:
+ * `tables` must outlive `v`, and v owns nothing, so it needs no free). For
+ * scenarios that differ from the one `tables` was allocated for only in
+ * numbers, never in table names or interpolation (a Monte Carlo sample and
+ * its base). `sc` must have passed dlsrr_scenario_check. */
+void dlsrr_vehicle_init_shared(dlsrr_vehicle *v, const dlsrr_scenario *sc,
+                               const dlsrr_vehicle *tables);
+
 /* The flight configuration of a scenario (integrator, tolerance, g, ...). */
 void dlsrr_vehicle_flight_config(const dlsrr_scenario *sc, const dlsrr_atmosphere *atm,
                                  dlsrr_flight_config *config);
