@@ -5,10 +5,12 @@
 #
 # BUILD_DIR (default /tmp/build-bench, or $DLSRR_BUILD_DIR) is configured if it
 # has no CMakeCache.txt (RelWithDebInfo, as the command), and the two
-# targets needed (bench_shot, dlsrr) are always rebuilt incrementally, so the
-# figures are of the current sources (the tests are not built). Then bench_shot (the C shot
-# sweep and `dlsrr paper`) and reference_shot.py (SciPy) run in this one
-# invocation and both outputs are printed, with the machine and the date.
+# targets needed (bench_shot, bench_mc, dlsrr) are always rebuilt incrementally,
+# so the figures are of the current sources (the tests are not built). Then
+# bench_shot (the C shot sweep and `dlsrr paper`), bench_mc (Monte Carlo
+# throughput on 1 and 2 threads; BENCH_MC_ARGS, default --samples 4000
+# --repeats 5) and reference_shot.py (SciPy) run in this one invocation and
+# their outputs are printed, with the machine and the date.
 #
 # Installs nothing. Needs /usr/bin/python3 with NumPy and SciPy (Debian:
 # apt-get install python3-scipy); fails with a message if they are missing.
@@ -45,12 +47,12 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
     echo "run.sh: configuring $build" >&2
     cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >&2
 fi
-echo "run.sh: building bench_shot and dlsrr in $build" >&2
-if ! cmake --build "$build" -j2 --target bench_shot dlsrr_tool >&2; then
+echo "run.sh: building bench_shot, bench_mc and dlsrr in $build" >&2
+if ! cmake --build "$build" -j2 --target bench_shot bench_mc dlsrr_tool >&2; then
     echo "run.sh: the build in $build failed (see above)" >&2
     exit 1
 fi
-for f in bench_shot dlsrr; do
+for f in bench_shot bench_mc dlsrr; do
     if [ ! -x "$build/$f" ]; then
         echo "run.sh: $build/$f was not built" >&2
         exit 1
@@ -66,6 +68,10 @@ echo "build: $build ($(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$build/CMakeCach
 echo
 echo "---- bench_shot (C) ----"
 "$build/bench_shot" --tool "$build/dlsrr" "$@"
+echo
+echo "---- bench_mc (C, Monte Carlo) ----"
+# shellcheck disable=SC2086
+"$build/bench_mc" ${BENCH_MC_ARGS:---samples 4000 --repeats 5}
 echo
 echo "---- reference_shot.py (SciPy) ----"
 # shellcheck disable=SC2086

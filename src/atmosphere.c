@@ -571,8 +571,8 @@ static inline void upper_density_sound(const dlsrr_atmosphere *atm, double z_m, 
  * and of the speed of sound through the exact values and slopes at its ends
  * (d rho/dz = rho d ln(rho)/dz). The interpolation error is h^4/384 times the
  * fourth derivative: for rho, (h / H_s)^4 / 384 relative with the scale height
- * H_s >= 5.4 km, so 3e-10 at 100 m (measured worst 2.3e-10, in
- * tests/test_atmosphere.c), and the lookup is a few comparisons, a
+ * H_s >= 5.4 km, so 3e-10 at 100 m (measured worst 2.7e-10, at 32.2 km;
+ * tests/test_atmosphere.c holds it to 1e-9), and the lookup is a few comparisons, a
  * multiplication and two cubics, with no exp, instead of a division, a pow and
  * a square root. dlsrr_atmosphere_eval keeps the closed form. */
 #define LOWER_HOT_STEP_M 100.0

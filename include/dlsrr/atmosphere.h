@@ -47,9 +47,10 @@ dlsrr_status dlsrr_atmosphere_eval(const dlsrr_atmosphere *atm, double altitude_
 /* The hot path of the flight right-hand side: density, speed of sound, no
  * checks and no error message; the altitude is clamped to the model's range
  * (a NaN altitude gives NaN outputs). Below 86 km it reads cubic Hermite
- * pieces (at most 250 m, through the closed form's values and slopes, one per
- * layer's grid step), above 86 km the same interpolants as eval: it agrees with
- * dlsrr_atmosphere_eval to 2e-10 relative. */
+ * pieces of rho and a (at most 100 m, through the closed form's values and
+ * slopes, one per layer's grid step), above 86 km the same interpolants as
+ * eval: it agrees with dlsrr_atmosphere_eval to 3e-10 relative (measured worst
+ * 2.7e-10, density at 32.2 km). */
 void dlsrr_atmosphere_density_sound(const dlsrr_atmosphere *atm, double altitude_m,
                                     double *density_kg_m3, double *speed_of_sound_m_s);
 
