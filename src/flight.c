@@ -829,6 +829,23 @@ static double layer_jump(const dlsrr_flight *fl, const kink_ref *r, size_t i, do
            fabs(hdot);
 }
 
+/* What straddling a kink at the fraction s of a step costs, as a fraction of
+ * J h^2 (J the kink's jump, h the step): the quadrature error of the kink's
+ * area under the method's stages, to first order min(s, 1 - s) (a stage at
+ * either end of the step with a weight of 0.04-0.2 in GSL's pairs, taken as 1
+ * to be safe). Cash-Karp's fifth-order solution (what GSL's rkck propagates)
+ * gives its stage at the step's end no weight, and its last weighted stage is
+ * at 7/8: a kink beyond 7/8 costs only the area beyond it, (1 - s)^2 / 2
+ * (measured: the range error at rtol 1e-8 and 1e-9 is unchanged, to 0.1 mm,
+ * with 17 % and 8 % fewer evaluations than with 1 - s). */
+static double straddle(const dlsrr_flight *fl, double s)
+{
+    double u = 1.0 - s;
+    if (fl->config.method == DLSRR_METHOD_RKCK && u < 0.125)
+        return fmin(s, 0.5 * u * u);
+    return fmin(s, u);
+}
+
 /* The first kink crossed by the step of length h from the state r0 to the state
  * r1 whose straddling costs more than the tolerance tol, as the fraction of the
  * step at which it is crossed (the secant through both ends); 0 if none. */
@@ -850,8 +867,8 @@ static double kink_crossed(const dlsrr_flight *fl, const kink_ref *r0, const kin
             if (z == r0->alt)
                 continue;
             double frac = (z - r0->alt) / (r1->alt - r0->alt);
-            double d = fmin(frac, 1.0 - frac) * h;
-            if (d > KINK_REACHED * h && layer_jump(fl, r0, i, hdot) * h * d > tol) {
+            double d = straddle(fl, frac) * h;
+            if (fmin(frac, 1.0 - frac) > KINK_REACHED && layer_jump(fl, r0, i, hdot) * h * d > tol) {
                 best = frac;
                 break;
             }
@@ -875,9 +892,9 @@ static double kink_crossed(const dlsrr_flight *fl, const kink_ref *r0, const kin
             double frac = (m - r0->mach) / (r1->mach - r0->mach);
             if (frac >= best)
                 break;
-            double d = fmin(frac, 1.0 - frac) * h;
+            double d = straddle(fl, frac) * h;
             double jump = r0->qam * fl->ctx.cd_scale * node_jump(nodes, cds, n, i) * fabs(mdot);
-            if (d > KINK_REACHED * h && jump * h * d > tol) {
+            if (fmin(frac, 1.0 - frac) > KINK_REACHED && jump * h * d > tol) {
                 best = frac;
                 break;
             }

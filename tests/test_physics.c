@@ -198,9 +198,9 @@ static void test_adaptive_convergence_order(void **state)
     const double ref_err = fabs(range_at("rk8pd", 1e-11) - ref);
     print_message("rk8pd reference %.6f m, moves %.3g m from rtol 1e-11 to 1e-12\n", ref, ref_err);
     const double rtols[] = {1e-4, 1e-6, 1e-8, 1e-10};
-    /* |error| <= C rtol^k: measured (rkck, this build) 2.33, 0.057, 2.8e-3,
-     * 6.1e-5 m, i.e. 585, 228, 175, 61 m times rtol^0.6 (the slope of log
-     * error against log rtol is 0.6-0.9 between neighbours, not 1: rtol bounds
+    /* |error| <= C rtol^k: measured (rkck, this build) 2.33, 0.036, 3.0e-3,
+     * 5.8e-5 m, i.e. 585, 144, 187, 58 m times rtol^0.6 (the slope of log
+     * error against log rtol is 0.5-0.9 between neighbours, not 1: rtol bounds
      * the local error per step, here mostly that of steps straddling Cd nodes
      * by what the tolerance allows, not the range). C = 1000 m, k = 0.6 leaves
      * a margin of 1.7 on the worst point; an integrator that lost an order, or
