@@ -69,6 +69,7 @@ struct dlsrr_flight {
     dlsrr_flight_config config;
     dlsrr_earth earth;
     dlsrr_wind *wind;         /* owned */
+    char *wind_path;          /* owned: the CSV `wind` was read from (model table), or NULL */
     gsl_odeiv2_step *step;    /* the current leg's: step_planar or step_3d */
     gsl_odeiv2_control *control;
     gsl_odeiv2_step *step_planar, *step_3d;
@@ -363,15 +364,24 @@ dlsrr_status dlsrr_flight_configure(dlsrr_flight *fl, const dlsrr_flight_config 
         return dlsrr_error_set(err, DLSRR_EINPUT, "flight: density scale %g must be > 0",
                                config->density_scale);
     dlsrr_wind *wind = NULL;
+    char *wind_path = NULL;
+    int reuse_wind = 0;
     if (config->wind_model == DLSRR_WIND_CONSTANT)
         wind = dlsrr_wind_alloc_constant(config->wind_speed_m_s, config->wind_from_deg, err);
     else if (config->wind_model == DLSRR_WIND_TABLE) {
         if (!config->wind_table || !*config->wind_table)
             return dlsrr_error_set(err, DLSRR_EINPUT, "flight: wind model 'table' needs a CSV path "
                                                       "(wind.table)");
-        wind = dlsrr_wind_load_csv(config->wind_table, err);
+        if (fl->wind && fl->wind_path && strcmp(fl->wind_path, config->wind_table) == 0)
+            reuse_wind = 1;   /* the same table: not read again */
+        else if (!(wind_path = strdup(config->wind_table)))
+            return dlsrr_error_set(err, DLSRR_ENOMEM, "flight: out of memory");
+        else if (!(wind = dlsrr_wind_load_csv(config->wind_table, err))) {
+            free(wind_path);
+            return err && err->code ? err->code : DLSRR_EINPUT;
+        }
     }
-    if (config->wind_model != DLSRR_WIND_NONE && !wind)
+    if (config->wind_model != DLSRR_WIND_NONE && !wind && !reuse_wind)
         return err && err->code ? err->code : DLSRR_EINPUT;
     /* the GSL objects depend on the method and the tolerance only */
     int keep = fl->step_planar && fl->config.method == config->method &&
@@ -389,6 +399,7 @@ dlsrr_status dlsrr_flight_configure(dlsrr_flight *fl, const dlsrr_flight_config 
             if (cp) gsl_odeiv2_control_free(cp);
             if (c3) gsl_odeiv2_control_free(c3);
             dlsrr_wind_free(wind);
+            free(wind_path);
             return dlsrr_error_set(err, DLSRR_ENOMEM, "flight: out of memory");
         }
         if (fl->step_planar) gsl_odeiv2_step_free(fl->step_planar);
@@ -402,11 +413,15 @@ dlsrr_status dlsrr_flight_configure(dlsrr_flight *fl, const dlsrr_flight_config 
     }
     if (fl->config.atmosphere != config->atmosphere || !fl->n_kink_alt)
         kinks_init(fl, config->atmosphere);
-    dlsrr_wind_free(fl->wind);
-    fl->wind = wind;
+    if (!reuse_wind) {
+        dlsrr_wind_free(fl->wind);
+        free(fl->wind_path);
+        fl->wind = wind;
+        fl->wind_path = wind_path;
+    }
     fl->earth = earth;
     fl->config = *config;
-    fl->config.wind_table = NULL;   /* read here only: the path is not kept */
+    fl->config.wind_table = NULL;   /* the caller's string is not kept (wind_path is a copy) */
     fl->config.earth = ec;
     fl->step = fl->step_planar;
     fl->control = fl->control_planar;
@@ -447,6 +462,7 @@ void dlsrr_flight_free(dlsrr_flight *fl)
     if (fl->control_planar) gsl_odeiv2_control_free(fl->control_planar);
     if (fl->control_3d) gsl_odeiv2_control_free(fl->control_3d);
     dlsrr_wind_free(fl->wind);
+    free(fl->wind_path);
     free(fl);
 }
 

@@ -37,6 +37,7 @@
 #include "dlsrr/wind.h"
 
 #include "check.h"
+#include "tmpfile.h"
 
 static const double G0 = 9.80665;
 static const double PI = 3.14159265358979323846;
@@ -565,8 +566,8 @@ static dlsrr_shot_result shot_on(dlsrr_flight *fl, const dlsrr_vehicle *v)
 /* dlsrr_flight_configure gives the flight a freshly allocated one's results,
  * bit for bit, from any previous configuration (another method, tolerance,
  * heading, density scale, wind, Earth); one it refuses leaves the flight as it
- * was. And dlsrr_vehicle_init_shared is dlsrr_vehicle_alloc with borrowed
- * tables. */
+ * was; a wind table it holds already is not read again. And
+ * dlsrr_vehicle_init_shared is dlsrr_vehicle_alloc with borrowed tables. */
 static void test_configure_is_fresh_alloc(void **state)
 {
     (void)state;
@@ -616,6 +617,37 @@ static void test_configure_is_fresh_alloc(void **state)
             fail_msg("configuration %d: a refused configure changed the flight", k);
         dlsrr_flight_free(fl);
     }
+
+    /* a wind table: read once; the same path is not read again (the file is
+     * gone by then), another path is, and a missing one is refused */
+    char path[64];
+    tmp_file_make("test_flight_wind", "altitude_m,speed_m_s,from_deg\n0,30,0\n100000,10,45\n",
+                  path, sizeof path);
+    dlsrr_flight_config tab = base;
+    tab.wind_model = DLSRR_WIND_TABLE;
+    tab.wind_table = path;
+    dlsrr_flight *wf = dlsrr_flight_alloc(&tab, &err);
+    assert_non_null(wf);
+    tab.earth.heading_deg = 60.0;
+    dlsrr_flight *wfresh = dlsrr_flight_alloc(&tab, &err);
+    assert_non_null(wfresh);
+    dlsrr_shot_result wind_want = shot_on(wfresh, v);
+    assert_int_equal(unlink(path), 0);
+    assert_int_equal(dlsrr_flight_configure(wf, &tab, &err), DLSRR_OK);
+    dlsrr_shot_result wind_got = shot_on(wf, v);
+    if (memcmp(&wind_got, &wind_want, sizeof wind_got) != 0)
+        fail_msg("the reused wind table flies differently: range %.17g, fresh %.17g",
+                 wind_got.impact.range_m, wind_want.impact.range_m);
+    dlsrr_flight_config gone = tab;
+    gone.wind_table = "/nonexistent/dlsrr_wind.csv";
+    dlsrr_error_clear(&err);
+    assert_int_not_equal(dlsrr_flight_configure(wf, &gone, &err), DLSRR_OK);
+    assert_non_null(strstr(err.message, "/nonexistent/dlsrr_wind.csv"));
+    wind_got = shot_on(wf, v);
+    if (memcmp(&wind_got, &wind_want, sizeof wind_got) != 0)
+        fail_msg("a refused wind table changed the flight");
+    dlsrr_flight_free(wf);
+    dlsrr_flight_free(wfresh);
 
     dlsrr_vehicle shared;
     assert_int_equal(dlsrr_scenario_set(&sc, "rocket.mass_kg=320", &err), DLSRR_OK);

@@ -70,8 +70,10 @@ typedef struct {
     int wind_model;                      /* dlsrr_wind_model */
     double wind_speed_m_s;               /* DLSRR_WIND_CONSTANT */
     double wind_from_deg;                /* DLSRR_WIND_CONSTANT: blowing from, cw from north */
-    const char *wind_table;              /* DLSRR_WIND_TABLE: CSV path, read (only) by
-                                            dlsrr_flight_alloc/_configure */
+    const char *wind_table;              /* DLSRR_WIND_TABLE: CSV path, read by
+                                            dlsrr_flight_alloc/_configure (not again
+                                            by _configure when the flight holds that
+                                            path's table already) */
 } dlsrr_flight_config;
 
 /* The defaults: rkck, rtol 1e-8, g = 9.80665, dt 0.1 s, cap 3600 s, kink stepping on;
@@ -159,7 +161,8 @@ dlsrr_flight *dlsrr_flight_alloc(const dlsrr_flight_config *config, dlsrr_error 
 /* Gives an allocated flight a new configuration, as if freed and allocated
  * again, but reusing its GSL step and control objects when the method and the
  * tolerance are unchanged (a Monte Carlo worker changes the heading, the
- * density scale or the wind from sample to sample). Everything is checked
+ * density scale or the wind from sample to sample), and its wind table when
+ * the path is the same (the file is not read again). Everything is checked
  * before anything changes: on an error the flight keeps its configuration. */
 dlsrr_status dlsrr_flight_configure(dlsrr_flight *flight, const dlsrr_flight_config *config,
                                     dlsrr_error *err);
