@@ -862,6 +862,22 @@ static double straddle(const dlsrr_flight *fl, double s)
     return fmin(s, u);
 }
 
+/* The number of entries of the ascending array x[0..n) at or below v, c: the
+ * kinks ahead of v are x[c], x[c + 1], ... going up and x[c - 1], x[c - 2], ...
+ * going down. */
+static size_t count_at_or_below(const double *x, size_t n, double v)
+{
+    size_t lo = 0, hi = n;   /* bisection: x[lo - 1] <= v < x[hi] */
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (x[mid] <= v)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 /* The first kink crossed by the step of length h from the state r0 to the state
  * r1 whose straddling costs more than the tolerance tol, as the fraction of the
  * step at which it is crossed (the secant through both ends); 0 if none. */
@@ -872,9 +888,7 @@ static double kink_crossed(const dlsrr_flight *fl, const kink_ref *r0, const kin
     double hdot = (r1->alt - r0->alt) / h;
     size_t nk = fl->n_kink_alt;
     if (hdot != 0.0) {
-        size_t ja = 0;
-        while (ja < nk && fl->kink_alt[ja] <= r0->alt)
-            ja++;   /* kink_alt[ja - 1] <= alt0 < kink_alt[ja] */
+        size_t ja = count_at_or_below(fl->kink_alt, nk, r0->alt);
         for (size_t k = ja; hdot > 0.0 ? k < nk : k > 0; hdot > 0.0 ? k++ : k--) {
             size_t i = hdot > 0.0 ? k : k - 1;
             double z = fl->kink_alt[i];
@@ -895,9 +909,7 @@ static double kink_crossed(const dlsrr_flight *fl, const kink_ref *r0, const kin
     if (mdot != 0.0 && dlsrr_drag_interpolation(dg) == DLSRR_DRAG_LINEAR) {
         const double *nodes = dlsrr_drag_mach(dg), *cds = dlsrr_drag_cd(dg);
         size_t n = dlsrr_drag_size(dg);
-        size_t j = 0;
-        while (j < n && nodes[j] <= r0->mach)
-            j++;   /* nodes[j - 1] <= mach0 < nodes[j] */
+        size_t j = count_at_or_below(nodes, n, r0->mach);
         for (size_t k = j; mdot > 0.0 ? k < n : k > 0; mdot > 0.0 ? k++ : k--) {
             size_t i = mdot > 0.0 ? k : k - 1;
             double m = nodes[i];
@@ -945,9 +957,7 @@ static double time_to_kink(dlsrr_flight *fl, double t, const double y[NSTATE], d
                    : have_prev                          ? (vy - fl->hdot_prev) / dtp
                                                         : 0.0;
     /* layer boundaries (ascending), those ahead nearest first */
-    size_t nk = fl->n_kink_alt, ja = 0;
-    while (ja < nk && fl->kink_alt[ja] <= r.alt)
-        ja++;
+    size_t nk = fl->n_kink_alt, ja = count_at_or_below(fl->kink_alt, nk, r.alt);
     for (size_t k = ja; vy != 0.0 && (vy > 0.0 ? k < nk : k > 0); vy > 0.0 ? k++ : k--) {
         size_t i = vy > 0.0 ? k : k - 1;
         double dh = fl->kink_alt[i] - r.alt;
@@ -977,9 +987,9 @@ static double time_to_kink(dlsrr_flight *fl, double t, const double y[NSTATE], d
         const double *nodes = dlsrr_drag_mach(d), *cds = dlsrr_drag_cd(d);
         size_t n = dlsrr_drag_size(d);
         /* the nodes ahead, nearest first */
-        size_t j = gsl_interp_accel_find(&fl->ctx.cursor.accel, nodes, n, r.mach);
+        size_t j = count_at_or_below(nodes, n, r.mach);
         int up = mdot > 0.0;
-        for (size_t k = j + 1; mdot != 0.0 && (up ? k < n : k > 0); up ? k++ : k--) {
+        for (size_t k = j; mdot != 0.0 && (up ? k < n : k > 0); up ? k++ : k--) {
             size_t i = up ? k : k - 1;
             double dm = nodes[i] - r.mach;
             if (!(dm * mdot > 0.0))
